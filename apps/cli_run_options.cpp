@@ -22,12 +22,21 @@ void add_run_options(CLI::App* sub, RunOptions& r) {
       ->check(CLI::Range(0.01, 0.95))->capture_default_str()->group(g);
   sub->add_option("--wall-range-over-d", r.coupling.wall_range_over_d, "membrane–wall repulsion range [d] (paper: 1)")
       ->check(CLI::Range(0.05, 3.0))->capture_default_str()->group(g);
+  sub->add_option("--membrane-wall-contact", r.coupling.membrane_wall_contact,
+                  "sph: membrane particles also feel the wall particles' SPH forces (stay ≈ d/2 off the wall); "
+                  "repulsion: only the membrane–wall repulsion holds them off")
+      ->transform(CLI::CheckedTransformer(std::map<std::string, MembraneWallContact>{
+                      {"sph", MembraneWallContact::Sph}, {"repulsion", MembraneWallContact::Repulsion}}))
+      ->capture_default_str()->group(g);
   sub->add_option("--wall-stiffness-over-ks", r.coupling.wall_stiffness_over_ks,
                   "membrane–wall repulsion stiffness floor [k_s]")
       ->check(CLI::Range(0.1, 1e4))->capture_default_str()->group(g);
   sub->add_option("--fluid-wall-range-over-d", r.coupling.fluid_wall_range_over_d,
                   "fluid–wall safety repulsion range [d] (0: off)")
       ->check(CLI::Range(0.0, 1.0))->capture_default_str()->group(g);
+  sub->add_option("--barrier-range-over-d", r.coupling.barrier_range_over_d,
+                  "fluid–membrane barrier range [d] (0: off; keeps plasma out of and cytoplasm in the cell)")
+      ->check(CLI::Range(0.0, 0.5))->capture_default_str()->group(g);
   sub->add_option("--max-edge-ratio", r.guards.max_edge_ratio,
                   "guard: largest membrane edge / rest length before the run is stopped (exit 3) [1]")
       ->check(CLI::Range(1.0, 100.0))->capture_default_str()->group(g);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "solver/common/point_triangle.hpp"
 #include "solver/coupling/crossing_counter.hpp"
 #include "solver/geometry/seeding.hpp"
 #include "solver/membrane/stretch.hpp"
@@ -11,28 +12,6 @@
 namespace pcrit {
 
 namespace {
-// Distance from p to triangle (a, b, c) (Ericson, Real-Time Collision Detection, §5.1.5).
-double point_triangle_distance(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c) {
-  const Vec3 ab = b - a, ac = c - a, ap = p - a;
-  const double d1 = ab.dot(ap), d2 = ac.dot(ap);
-  if (d1 <= 0 && d2 <= 0) return (p - a).norm();
-  const Vec3 bp = p - b;
-  const double d3 = ab.dot(bp), d4 = ac.dot(bp);
-  if (d3 >= 0 && d4 <= d3) return (p - b).norm();
-  const double vc = d1 * d4 - d3 * d2;
-  if (vc <= 0 && d1 >= 0 && d3 <= 0) return (p - (a + d1 / (d1 - d3) * ab)).norm();
-  const Vec3 cp = p - c;
-  const double d5 = ab.dot(cp), d6 = ac.dot(cp);
-  if (d6 >= 0 && d5 <= d6) return (p - c).norm();
-  const double vb = d5 * d2 - d1 * d6;
-  if (vb <= 0 && d2 >= 0 && d6 <= 0) return (p - (a + d2 / (d2 - d6) * ac)).norm();
-  const double va = d3 * d6 - d5 * d4;
-  if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0)
-    return (p - (b + (d4 - d3) / ((d4 - d3) + (d5 - d6)) * (c - b))).norm();
-  const double denom = 1.0 / (va + vb + vc);
-  return (p - (a + ab * (vb * denom) + ac * (vc * denom))).norm();
-}
-
 // One third of the area of the triangles around each vertex.
 std::vector<double> vertex_areas(const MembraneMesh& mesh, const Vec3List& x) {
   std::vector<double> a(x.size(), 0.0);
@@ -92,7 +71,7 @@ std::unique_ptr<CellInFunnel> build_cell_in_funnel(const Scene& scene, const Cou
     if (rho < reach && q.z() > z_lo - clearance && q.z() < z_hi + clearance) {
       double dist = std::numeric_limits<double>::max();
       for (const auto& t : mesh.triangles)
-        dist = std::min(dist, point_triangle_distance(r, sys->x_m[t[0]], sys->x_m[t[1]], sys->x_m[t[2]]));
+        dist = std::min(dist, (r - closest_point_on_triangle(r, sys->x_m[t[0]], sys->x_m[t[1]], sys->x_m[t[2]]).point).norm());
       if (dist < clearance) {
         ++removed;
         continue;
@@ -123,12 +102,14 @@ std::unique_ptr<CellInFunnel> build_cell_in_funnel(const Scene& scene, const Cou
   const double rest_gap = 0.5 * (funnel.thickness_m() - (z_hi - z_lo));
   sys->wall.range_m = std::max(o.min_range_over_d * d, std::min(o.wall_range_over_d * d, o.rest_gap_fraction * rest_gap));
   sys->fluid_wall.range_m = o.fluid_wall_range_over_d * d;
+  sys->barrier.range_m = o.barrier_range_over_d * d;
 
   // Fluid: the cell-free funnel's box and settings (sph::make_funnel_flow), with the cell's particles.
   sys->u_estimate_m_per_s = o.velocity_margin * sph::funnel_peak_velocity_estimate(scene);
-  sys->fluid = std::make_unique<sph::FluidSolver>(
-      sph::funnel_domain(funnel, h, d), std::move(p),
-      sph::funnel_settings(scene, funnel, seeded.spacing_m, sys->u_estimate_m_per_s, std::max(mu_in, mu_out)));
+  sph::SphSettings settings =
+      sph::funnel_settings(scene, funnel, seeded.spacing_m, sys->u_estimate_m_per_s, std::max(mu_in, mu_out));
+  settings.membrane_wall_pairs = o.membrane_wall_contact == MembraneWallContact::Sph;
+  sys->fluid = std::make_unique<sph::FluidSolver>(sph::funnel_domain(funnel, h, d), std::move(p), settings);
   set_driving_pressure(*sys, scene.membrane, o, scene.dp_pa);
   return sys;
 }
@@ -139,6 +120,7 @@ void set_driving_pressure(CellInFunnel& sys, const MembraneParams& membrane, con
   sys.wall.stiffness_n_per_m = std::max(o.wall_stiffness_over_ks * membrane.ks_n_per_m(),
                                         o.wall_stiffness_over_load * dp_pa * d * d / sys.wall.range_m);
   sys.fluid_wall.stiffness_n_per_m = o.fluid_wall_stiffness_over_load * dp_pa * d;
+  sys.barrier.stiffness_n_per_m = o.barrier_stiffness_over_load * dp_pa * d;
   sys.fluid->set_body_accel(Vec3(sys.g_m_per_s2, 0, 0));
   sys.fluid->set_background_pressure(dp_pa);
 }

@@ -7,6 +7,7 @@
 #include <memory>
 #include <vector>
 
+#include "solver/coupling/membrane_barrier.hpp"
 #include "solver/coupling/wall_repulsion.hpp"
 #include "solver/geometry/funnel.hpp"
 #include "solver/membrane/membrane_model.hpp"
@@ -14,6 +15,12 @@
 #include "solver/sph/fluid_solver.hpp"
 
 namespace pcrit {
+
+// How the membrane is kept off the walls. Sph: membrane particles see wall particles in the SPH
+// sums like any fluid particle (so they stay ≈ d/2 from the wall surface, an O(d) narrowing of
+// the pore) and the repulsion acts inside r_c. Repulsion: membrane and wall particles do not
+// interact in the SPH sums; only the repulsion (range r_c) holds the membrane off the wall.
+enum class MembraneWallContact { Sph, Repulsion };
 
 struct CouplingOptions {
   // Fluid lattice points closer than this (× d) to the membrane surface are removed: the
@@ -23,6 +30,7 @@ struct CouplingOptions {
   // undeformed cell leaves to the z walls, so the cell is not squeezed at rest (at T = 3 µm
   // that gap is 0.22 µm < d); never less than `min_range_over_d`·d.
   double wall_range_over_d = 1.0;
+  MembraneWallContact membrane_wall_contact = MembraneWallContact::Sph;
   double rest_gap_fraction = 0.9;
   double min_range_over_d = 0.1;
   // k_w = max(stiffness_over_ks · k_s, stiffness_over_load · ΔP d² / r_c): stiff enough to
@@ -35,16 +43,23 @@ struct CouplingOptions {
   // planar walls, so a resting lattice feels nothing there), k = fluid_wall_stiffness_over_load · ΔP d.
   double fluid_wall_range_over_d = 0.3;
   double fluid_wall_stiffness_over_load = 10.0;
+  // Fluid–membrane barrier (membrane_barrier.hpp): range barrier_range_over_d·d (below the
+  // d/2 clearance the setup leaves, so the resting cell feels nothing),
+  // k = barrier_stiffness_over_load · ΔP d. 0: off.
+  double barrier_range_over_d = 0.3;
+  double barrier_stiffness_over_load = 10.0;
   // Peak-velocity margin for the sound speed (a passing cell moves the fluid faster locally).
   double velocity_margin = 2.0;
 };
 
-struct CellInFunnel {
+// Everything of the assembled system but the fluid solver: plain values, so a copy (the warm
+// start) cannot miss a field.
+struct CellInFunnelState {
   Funnel funnel;
   MembraneModel membrane;
-  std::unique_ptr<sph::FluidSolver> fluid;
-  WallRepulsionParams wall;        // membrane–wall (paper)
-  WallRepulsionParams fluid_wall;  // fluid–wall safety net
+  WallRepulsionParams wall;          // membrane–wall (paper)
+  WallRepulsionParams fluid_wall;    // fluid–wall safety net
+  MembraneBarrierParams barrier;     // fluid–membrane barrier
   std::vector<std::uint32_t> vertex_id;  // SPH particle id of membrane vertex k
   Vec3List x_m;                          // membrane positions, unwrapped in x
   Vec3List v_m;
@@ -52,7 +67,16 @@ struct CellInFunnel {
   double spacing_m = 0, h_m = 0, rho0_kg_per_m3 = 0, g_m_per_s2 = 0, u_estimate_m_per_s = 0;
   std::size_t plasma = 0, cytoplasm = 0, walls = 0;
 
-  CellInFunnel(const Funnel& f, const MembraneModel& m) : funnel(f), membrane(m) {}
+  CellInFunnelState(const Funnel& f, const MembraneModel& m) : funnel(f), membrane(m) {}
+};
+
+struct CellInFunnel : CellInFunnelState {
+  std::unique_ptr<sph::FluidSolver> fluid;
+
+  CellInFunnel(const Funnel& f, const MembraneModel& m) : CellInFunnelState(f, m) {}
+  // Deep copy (the fluid solver included): the state a warm start continues from.
+  CellInFunnel(const CellInFunnel& o) : CellInFunnelState(o), fluid(std::make_unique<sph::FluidSolver>(*o.fluid)) {}
+  CellInFunnel& operator=(const CellInFunnel&) = delete;
   WallRepulsion repulsion() const { return WallRepulsion(funnel, wall); }
   // Centre of the cell (mean of the vertices), unwrapped.
   Vec3 centre_m() const;

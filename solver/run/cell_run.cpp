@@ -32,12 +32,15 @@ nlohmann::json RunOptions::to_json() const {
           {"coupling",
            {{"clearance_over_d", coupling.clearance_over_d},
             {"wall_range_over_d", coupling.wall_range_over_d},
+            {"membrane_wall_contact", coupling.membrane_wall_contact == MembraneWallContact::Sph ? "sph" : "repulsion"},
             {"rest_gap_fraction", coupling.rest_gap_fraction},
             {"min_range_over_d", coupling.min_range_over_d},
             {"wall_stiffness_over_ks", coupling.wall_stiffness_over_ks},
             {"wall_stiffness_over_load", coupling.wall_stiffness_over_load},
             {"fluid_wall_range_over_d", coupling.fluid_wall_range_over_d},
             {"fluid_wall_stiffness_over_load", coupling.fluid_wall_stiffness_over_load},
+            {"barrier_range_over_d", coupling.barrier_range_over_d},
+            {"barrier_stiffness_over_load", coupling.barrier_stiffness_over_load},
             {"velocity_margin", coupling.velocity_margin}}}};
 }
 
@@ -71,23 +74,8 @@ nlohmann::json RunSummary::to_json() const {
 CellRun::CellRun(const Scene& scene, const RunOptions& options)
     : scene_(scene), opt_(options), sys_(build_cell_in_funnel(scene, options.coupling)) {}
 
-CellRun::CellRun(const CellRun& from, const Scene& scene) : scene_(scene), opt_(from.opt_), warm_(true) {
-  const CellInFunnel& f = *from.sys_;
-  sys_ = std::make_unique<CellInFunnel>(f.funnel, f.membrane);
-  sys_->wall = f.wall;
-  sys_->fluid_wall = f.fluid_wall;
-  sys_->vertex_id = f.vertex_id;
-  sys_->x_m = f.x_m;
-  sys_->v_m = f.v_m;
-  sys_->mass_kg = f.mass_kg;
-  sys_->spacing_m = f.spacing_m;
-  sys_->h_m = f.h_m;
-  sys_->rho0_kg_per_m3 = f.rho0_kg_per_m3;
-  sys_->u_estimate_m_per_s = f.u_estimate_m_per_s;
-  sys_->plasma = f.plasma;
-  sys_->cytoplasm = f.cytoplasm;
-  sys_->walls = f.walls;
-  sys_->fluid = std::make_unique<sph::FluidSolver>(*f.fluid);
+CellRun::CellRun(const CellRun& from, const Scene& scene)
+    : scene_(scene), opt_(from.opt_), sys_(std::make_unique<CellInFunnel>(*from.sys_)), warm_(true) {
   set_driving_pressure(*sys_, scene.membrane, opt_.coupling, scene.dp_pa);
 }
 
@@ -106,6 +94,12 @@ void apply_fluid_wall_repulsion(CellInFunnel& sys) {
     p.fy_ext[i] = f.y();
     p.fz_ext[i] = f.z();
   }
+}
+
+void clear_extra_forces(sph::Particles& p) {
+  std::fill(p.fx_ext.begin(), p.fx_ext.end(), 0.0);
+  std::fill(p.fy_ext.begin(), p.fy_ext.end(), 0.0);
+  std::fill(p.fz_ext.begin(), p.fz_ext.end(), 0.0);
 }
 }  // namespace
 
@@ -154,6 +148,7 @@ RunSummary CellRun::run(double t_max_factor, RunObserver* observer, bool show_pr
 
   Progress progress("simulate ΔP = " + std::to_string(scene_.dp_pa).substr(0, 5) + " Pa", 10.0, show_progress);
   Vec3List f_hydro(nv);
+  const MembraneBarrier barrier(model.mesh(), sys.vertex_id, fluid.particles().size());
   std::map<std::string, long> limit_count;
   double t = 0, next_sample = 0;
   long step = 0;
@@ -202,7 +197,11 @@ RunSummary CellRun::run(double t_max_factor, RunObserver* observer, bool show_pr
     fluid.update_neighbours();
     fluid.equation_of_state();
     fluid.extrapolate_walls();
-    if (sys.fluid_wall.range_m > 0) apply_fluid_wall_repulsion(sys);
+    if (sys.fluid_wall.range_m > 0)
+      apply_fluid_wall_repulsion(sys);
+    else
+      clear_extra_forces(fluid.particles());
+    barrier.apply(sys.barrier, sys.x_m, fluid);
     fluid.compute_rates();
     const sph::TimeStepLimits lim = fluid.time_step_limits();
     const double dt = lim.dt_s();

@@ -48,7 +48,11 @@ FluidSolver::FluidSolver(const Domain& domain, Particles particles, const SphSet
   extrapolate_walls();
 }
 
-bool FluidSolver::update_neighbours(bool force) { return nl_.update(p_, force); }
+bool FluidSolver::update_neighbours(bool force) {
+  const bool rebuilt = nl_.update(p_, force);
+  if (rebuilt) wall_depth_valid_ = false;  // the Morton re-sort moved wall particles in the arrays
+  return rebuilt;
+}
 
 void FluidSolver::equation_of_state() {
   const std::size_t n = p_.size();
@@ -76,9 +80,13 @@ void FluidSolver::extrapolate_walls() {
   const bool extrapolate = static_cast<bool>(s_.wall_sdf) && s_.wall_velocity != WallVelocity::Adami;
   const bool quadratic = extrapolate && s_.wall_velocity == WallVelocity::Quadratic;
   if (extrapolate) {
+    // Wall particles do not move: their depth is recomputed only after a re-sort.
+    const bool all = !wall_depth_valid_ || wall_dist_.size() != n;
     wall_dist_.resize(n);
 #pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < n; ++i) wall_dist_[i] = std::abs(s_.wall_sdf(p_.position(i)));
+    for (std::size_t i = 0; i < n; ++i)
+      if (all || p_.phase[i] != Phase::Wall) wall_dist_[i] = std::abs(s_.wall_sdf(p_.position(i)));
+    wall_depth_valid_ = true;
   }
   const double* __restrict dist = wall_dist_.data();
 #pragma omp parallel for schedule(static)
@@ -162,6 +170,7 @@ void FluidSolver::compute_rates() {
   const double* __restrict pr = p_.p_pa.data();
   const double* __restrict mu = p_.mu_pa_s.data();
   const Phase* __restrict ph = p_.phase.data();
+  const bool skip_membrane_walls = !s_.membrane_wall_pairs;
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     if (ph[i] == Phase::Wall) continue;
@@ -169,8 +178,10 @@ void FluidSolver::compute_rates() {
     const double vxi = vx[i], vyi = vy[i], vzi = vz[i];
     const double rhoi = rho[i], pi_over = pr[i] / (rhoi * rhoi), mui = mu[i];
     double axi = 0, ayi = 0, azi = 0, dr = 0;
+    const bool skip_walls = skip_membrane_walls && ph[i] == Phase::Membrane;
     for (std::uint32_t k = off[i]; k < off[i + 1]; ++k) {
       const std::uint32_t j = nb[k];
+      if (skip_walls && ph[j] == Phase::Wall) continue;
       double rx = xi - x[j], ry = yi - y[j], rz = zi - z[j];
       rx -= Lx * std::nearbyint(rx * ix), ry -= Ly * std::nearbyint(ry * iy), rz -= Lz * std::nearbyint(rz * iz);
       const double r2 = rx * rx + ry * ry + rz * rz;

@@ -46,6 +46,11 @@ struct SphSettings {
   // up one to one as a 3 % too fast Poiseuille flow. One constant for all pairs, so the
   // pair forces stay antisymmetric and momentum is conserved.
   Vec3 lattice_spacing_m = Vec3::Zero();
+  // When false, membrane particles and wall particles do not interact through the SPH sums
+  // (pressure, viscosity, continuity); the coupled run then holds the membrane off the walls
+  // by its explicit repulsion alone, so the closest approach does not grow with d (a wall
+  // particle keeps any SPH particle ≈ d/2 from the wall surface).
+  bool membrane_wall_pairs = true;
 };
 
 struct TimeStepLimits {
@@ -110,6 +115,7 @@ class FluidSolver {
   double body_factor_ = 1.0;
   double visc_norm_ = 1.0;
   std::vector<double> wall_dist_;  // |sdf|: depth of walls (fixed), distance of fluid (per step)
+  bool wall_depth_valid_ = false;  // wall entries of wall_dist_ match the current particle order
 };
 
 }  // namespace pcrit::sph

@@ -1,6 +1,7 @@
 // Parts of the coupled run that can be checked on their own: the membrane sub-step
 // against a dense eigen-decomposition, energy conservation of the sub-stepper, the
-// winding number, the wall repulsion gradient, and every stability guard tripped on purpose.
+// winding number, the wall repulsion gradient, the fluid–membrane barrier, and every
+// stability guard tripped on purpose.
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
@@ -8,6 +9,7 @@
 
 #include "solver/common/errors.hpp"
 #include "solver/coupling/crossing_counter.hpp"
+#include "solver/coupling/membrane_barrier.hpp"
 #include "solver/coupling/membrane_substepper.hpp"
 #include "solver/coupling/wall_repulsion.hpp"
 #include "solver/run/stability_guards.hpp"
@@ -83,6 +85,80 @@ TEST(WindingNumber, InsideAndOutside) {
   EXPECT_NEAR(winding_number(c.mesh, c.x, centre + Vec3(2.5e-6, 0, 0)), 1.0, 1e-6);  // in the rim region
   EXPECT_NEAR(winding_number(c.mesh, c.x, centre + Vec3(0, 0, 1.0e-6)), 0.0, 1e-6);  // above the dimple
   EXPECT_NEAR(winding_number(c.mesh, c.x, centre + Vec3(5e-6, 0, 0)), 0.0, 1e-6);    // beyond the rim
+}
+
+// A tetrahedral "cell" (4 membrane particles) in a periodic box and one fluid particle near
+// the face (0, 1, 2), placed by its signed offset along the face normal from the face centre.
+struct BarrierBox {
+  MembraneMesh mesh;
+  Vec3List x_m;
+  std::vector<std::uint32_t> vertex_id{0, 1, 2, 3};
+  MembraneBarrierParams params{0.3e-6, 2e-6};
+  Vec3 centre, normal;
+  explicit BarrierBox() {
+    x_m = {Vec3(10e-6, 10e-6, 10e-6), Vec3(14e-6, 10e-6, 10e-6), Vec3(10e-6, 14e-6, 10e-6), Vec3(10e-6, 10e-6, 14e-6)};
+    mesh.rest_vertices_m = x_m;
+    mesh.triangles = {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}};  // outward
+    centre = (x_m[0] + x_m[2] + x_m[1]) / 3.0;
+    normal = (x_m[2] - x_m[0]).cross(x_m[1] - x_m[0]).normalized();  // outward normal of (0, 2, 1): −z
+  }
+  // Extra forces on [vertex 0..3, fluid] for a fluid particle of `phase` at `pos`.
+  std::vector<Vec3> forces(const Vec3& pos, sph::Phase phase) const {
+    sph::Domain dom;
+    dom.lo_m = Vec3::Zero();
+    dom.hi_m = Vec3::Constant(20e-6);
+    dom.periodic = {true, true, true};
+    sph::Particles p;
+    for (const auto& x : x_m) p.add(x, Vec3::Zero(), 1e-15, 1000, 1e-3, sph::Phase::Membrane);
+    p.add(pos, Vec3::Zero(), 1e-15, 1000, 1e-3, phase);
+    sph::SphSettings s;
+    s.h_m = 2.5e-6;
+    sph::FluidSolver f(dom, std::move(p), s);
+    f.update_neighbours(true);
+    MembraneBarrier(mesh, vertex_id, 5).apply(params, x_m, f);
+    const auto& q = f.particles();
+    std::vector<Vec3> out;
+    for (std::uint32_t id = 0; id < 5; ++id) {
+      const std::size_t i = q.index_of_id[id];
+      out.emplace_back(q.fx_ext[i], q.fy_ext[i], q.fz_ext[i]);
+    }
+    return out;
+  }
+};
+
+TEST(MembraneBarrier, PushesFluidBackToItsOwnSideAndConservesMomentum) {
+  const BarrierBox b;
+  const double k = b.params.stiffness_n_per_m, rc = b.params.range_m;
+  // Plasma 0.1 µm outside: pushed out with k (r_b − s); its reaction shared equally by the
+  // face's three vertices (closest point = face centre, barycentric ⅓ each).
+  auto f = b.forces(b.centre + 0.1e-6 * b.normal, sph::Phase::Plasma);
+  EXPECT_TRUE(f[4].isApprox(k * (rc - 0.1e-6) * b.normal, 1e-9));
+  for (int v : {0, 1, 2}) EXPECT_TRUE(f[v].isApprox(-f[4] / 3.0, 1e-9));
+  EXPECT_EQ(f[3].norm(), 0.0);
+  // Plasma that crossed (0.1 µm inside): pushed back out, harder.
+  f = b.forces(b.centre - 0.1e-6 * b.normal, sph::Phase::Plasma);
+  EXPECT_TRUE(f[4].isApprox(k * (rc + 0.1e-6) * b.normal, 1e-9));
+  // Cytoplasm 0.1 µm inside: pushed inward; 0.4 µm inside (beyond r_b): nothing.
+  f = b.forces(b.centre - 0.1e-6 * b.normal, sph::Phase::Cytoplasm);
+  EXPECT_TRUE(f[4].isApprox(-k * (rc - 0.1e-6) * b.normal, 1e-9));
+  f = b.forces(b.centre - 0.4e-6 * b.normal, sph::Phase::Cytoplasm);
+  EXPECT_EQ(f[4].norm(), 0.0);
+  // Off-centre, near an edge: total force zero, and F = −∇E by central differences.
+  const Vec3 pos = b.x_m[0] + Vec3(1.0e-6, 0.02e-6, -0.15e-6);
+  f = b.forces(pos, sph::Phase::Plasma);
+  Vec3 total = Vec3::Zero();
+  for (const auto& v : f) total += v;
+  EXPECT_LT(total.norm(), 1e-12 * f[4].norm());
+  auto energy = [&](const Vec3& x) {
+    const Vec3 fx = b.forces(x, sph::Phase::Plasma)[4];
+    return 0.5 * fx.squaredNorm() / k;  // E = ½ k (r_b − s)², |F| = k (r_b − s)
+  };
+  const double e = 1e-10;
+  for (int a = 0; a < 3; ++a) {
+    Vec3 dx = Vec3::Zero();
+    dx[a] = e;
+    EXPECT_NEAR(-(energy(pos + dx) - energy(pos - dx)) / (2 * e), f[4][a], 1e-6 * f[4].norm());
+  }
 }
 
 TEST(WallRepulsion, ForceIsMinusTheEnergyGradient) {

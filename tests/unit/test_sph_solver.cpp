@@ -161,3 +161,42 @@ TEST(SphSolver, ViscosityBetweenPhasesIsTheHarmonicMean) {
   EXPECT_NEAR(q.ax[q.index_of_id[1]], -expect, 1e-12 * std::abs(expect));
   EXPECT_LT(expect, 0.0);  // drag: the plasma particle moving +x is slowed
 }
+
+TEST(SphSolver, MembraneWallPairsCanBeLeftToTheRepulsion) {
+  // A membrane and a plasma particle, each 0.6 h from a wall particle and moving along it, with
+  // a background pressure: with membrane_wall_pairs the membrane particle is pushed and dragged
+  // by the wall like the plasma one; without, it feels nothing from the wall, the plasma
+  // particle still does.
+  const double h = 1e-6, m = 1e-15, rho = 1000;
+  Domain dom;
+  dom.lo_m = Vec3::Zero();
+  dom.hi_m = Vec3::Constant(20 * h);
+  dom.periodic = {true, true, true};
+  auto accel = [&](bool pairs) {
+    Particles p;
+    p.add(Vec3(5 * h, 5 * h, 5 * h), Vec3::Zero(), m, rho, 1.2e-3, Phase::Wall);
+    p.add(Vec3(5 * h, 5 * h, 5.6 * h), Vec3(1e-3, 0, 0), m, rho, 1.2e-3, Phase::Membrane);
+    p.add(Vec3(15 * h, 15 * h, 15 * h), Vec3::Zero(), m, rho, 1.2e-3, Phase::Wall);
+    p.add(Vec3(15 * h, 15 * h, 15.6 * h), Vec3(1e-3, 0, 0), m, rho, 1.2e-3, Phase::Plasma);
+    SphSettings s;
+    s.h_m = h;
+    s.rho0_kg_per_m3 = rho;
+    s.background_pressure_pa = 10.0;
+    s.membrane_wall_pairs = pairs;
+    FluidSolver f(dom, std::move(p), s);
+    f.update_neighbours();
+    f.equation_of_state();
+    f.extrapolate_walls();
+    f.compute_rates();
+    const auto& q = f.particles();
+    return std::pair{Vec3(q.ax[q.index_of_id[1]], q.ay[q.index_of_id[1]], q.az[q.index_of_id[1]]),
+                     Vec3(q.ax[q.index_of_id[3]], q.ay[q.index_of_id[3]], q.az[q.index_of_id[3]])};
+  };
+  const auto [mem_on, plasma_on] = accel(true);
+  const auto [mem_off, plasma_off] = accel(false);
+  EXPECT_GT(mem_on.z(), 0.0);   // pushed off the wall
+  EXPECT_LT(mem_on.x(), 0.0);   // dragged (no-slip)
+  EXPECT_EQ(mem_off.norm(), 0.0);
+  EXPECT_EQ(plasma_off, plasma_on);
+  EXPECT_TRUE(plasma_on.isApprox(mem_on, 1e-12));  // same configuration, same force, when the pairs are on
+}
