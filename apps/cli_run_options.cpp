@@ -27,7 +27,8 @@ void add_run_options(CLI::App* sub, RunOptions& r) {
                   "repulsion: only the membrane–wall repulsion holds them off")
       ->transform(CLI::CheckedTransformer(std::map<std::string, MembraneWallContact>{
                       {"sph", MembraneWallContact::Sph}, {"repulsion", MembraneWallContact::Repulsion}}))
-      ->capture_default_str()->group(g);
+      ->default_str(r.coupling.membrane_wall_contact == MembraneWallContact::Sph ? "sph" : "repulsion")
+      ->group(g);
   sub->add_option("--wall-stiffness-over-ks", r.coupling.wall_stiffness_over_ks,
                   "membrane–wall repulsion stiffness floor [k_s]")
       ->check(CLI::Range(0.1, 1e4))->capture_default_str()->group(g);
@@ -37,6 +38,9 @@ void add_run_options(CLI::App* sub, RunOptions& r) {
   sub->add_option("--barrier-range-over-d", r.coupling.barrier_range_over_d,
                   "fluid–membrane barrier range [d] (0: off; keeps plasma out of and cytoplasm in the cell)")
       ->check(CLI::Range(0.0, 0.5))->capture_default_str()->group(g);
+  sub->add_option("--background-pressure-over-dp", r.coupling.background_over_dp,
+                  "SPH background pressure p_b as a multiple of ΔP [1]")
+      ->check(CLI::Range(0.0, 100.0))->capture_default_str()->group(g);
   sub->add_option("--max-edge-ratio", r.guards.max_edge_ratio,
                   "guard: largest membrane edge / rest length before the run is stopped (exit 3) [1]")
       ->check(CLI::Range(1.0, 100.0))->capture_default_str()->group(g);

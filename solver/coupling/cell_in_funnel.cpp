@@ -122,7 +122,7 @@ void set_driving_pressure(CellInFunnel& sys, const MembraneParams& membrane, con
   sys.fluid_wall.stiffness_n_per_m = o.fluid_wall_stiffness_over_load * dp_pa * d;
   sys.barrier.stiffness_n_per_m = o.barrier_stiffness_over_load * dp_pa * d;
   sys.fluid->set_body_accel(Vec3(sys.g_m_per_s2, 0, 0));
-  sys.fluid->set_background_pressure(dp_pa);
+  sys.fluid->set_background_pressure(o.background_over_dp * dp_pa);
 }
 
 }  // namespace pcrit

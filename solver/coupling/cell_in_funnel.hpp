@@ -48,6 +48,9 @@ struct CouplingOptions {
   // k = barrier_stiffness_over_load · ΔP d. 0: off.
   double barrier_range_over_d = 0.3;
   double barrier_stiffness_over_load = 10.0;
+  // Background pressure p_b = background_over_dp · ΔP (suppresses the tensile instability;
+  // it also sets how strongly the particle arrangement resists rearrangement).
+  double background_over_dp = 1.0;
   // Peak-velocity margin for the sound speed (a passing cell moves the fluid faster locally).
   double velocity_margin = 2.0;
 };

@@ -24,11 +24,13 @@ std::size_t MembraneBarrier::apply(const MembraneBarrierParams& b, const Vec3Lis
   const auto& off = fluid.neighbour_list().offsets();
   const auto& nb = fluid.neighbour_list().neighbours();
   const std::size_t n = p.size();
-  // A triangle within r_b of a particle has its vertices within r_b + (longest edge) of it.
+  // Every point of a triangle lies within (longest edge)/√3 of one of its vertices (the
+  // circumradius bound), so a triangle within r_b of a particle has a vertex within
+  // r_b + L_max/√3 of it: only the triangles around those vertices are candidates.
   double edge2 = 0;
   for (const auto& t : triangles_)
     for (int e = 0; e < 3; ++e) edge2 = std::max(edge2, (x_m[t[e]] - x_m[t[(e + 1) % 3]]).squaredNorm());
-  const double search2 = std::pow(b.range_m + std::sqrt(edge2), 2);
+  const double search2 = std::pow(b.range_m + std::sqrt(edge2 / 3.0), 2);
 
   struct Hit {
     int triangle = -1;

@@ -41,6 +41,7 @@ nlohmann::json RunOptions::to_json() const {
             {"fluid_wall_stiffness_over_load", coupling.fluid_wall_stiffness_over_load},
             {"barrier_range_over_d", coupling.barrier_range_over_d},
             {"barrier_stiffness_over_load", coupling.barrier_stiffness_over_load},
+            {"background_over_dp", coupling.background_over_dp},
             {"velocity_margin", coupling.velocity_margin}}}};
 }
 

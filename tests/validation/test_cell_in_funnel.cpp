@@ -4,6 +4,9 @@
 //    ones); area, volume and the membrane's seal hold on the way.
 //  - Rigid limit: a cell 100 × stiffer than a healthy one stops at the taper at a pressure
 //    ten times the healthy ΔP_c, and the run stops as soon as that is known.
+//  - Scaling law (DESIGN §3): doubling G_s, κ and ΔP together (density halved, so Re and Ma
+//    stay) gives the same run in units of τ = μ R0/G_s — same outcome, same blocked position —
+//    so ΔP_c doubles; doubling ΔP alone does not (the control shows the test can fail).
 // (Passing and blocking of the healthy cell take 10⁵ steps or more: docs/results.md.)
 #include <gtest/gtest.h>
 
@@ -70,6 +73,47 @@ TEST(CoarseCellRun, RigidCellBlocksAtTheTaper) {
   EXPECT_LT(r.max_area_error, 0.02);
   EXPECT_LT(r.max_volume_error, 0.02);
   EXPECT_LE(r.reynolds, 0.1);
+}
+
+// A stiff cell that stops in the taper at a coarse resolution (as RigidCellBlocksAtTheTaper),
+// its moduli × `stiff`, at ΔP = dp_pa, with the density for Re ≤ 0.1 at (× 50, 25 Pa).
+Scene stiff_scene(double stiff, double dp_pa, double density_scale) {
+  Scene s = coarse_scene(dp_pa);
+  s.geometry.w_m = 1.8e-6;
+  s.membrane.gs_n_per_m *= stiff;
+  s.membrane.kappa_j *= stiff;
+  s.fluid.mu_in_pa_s = s.fluid.mu_out_pa_s;
+  s.fluid.density_scale = density_scale;
+  return s;
+}
+
+double tau_s(const Scene& s) { return s.fluid.mu_out_pa_s * s.membrane.shape.r0_m / s.membrane.gs_n_per_m; }
+
+RunSummary run_for_taus(const Scene& s, double taus) {
+  RunOptions o;
+  o.t_max_s = taus * tau_s(s);
+  CellRun run(s, o);
+  return run.run();
+}
+
+TEST(CoarseCellRun, DoublingModuliAndPressureTogetherGivesTheSameRun) {
+  const double taus = 3200;  // 0.06 s at × 50, 0.03 s at × 100: enough to stop in the taper
+  const Scene sa = stiff_scene(50, 25.0, 5.0), sb = stiff_scene(100, 50.0, 2.5);
+  const RunSummary a = run_for_taus(sa, taus);
+  const RunSummary b = run_for_taus(sb, taus);
+  ASSERT_EQ(a.outcome, Outcome::Blocked) << to_string(a.outcome);
+  EXPECT_EQ(b.outcome, a.outcome);
+  const double tau_a = tau_s(sa), tau_b = tau_s(sb);
+  EXPECT_NEAR(b.t_sim_s / tau_b, a.t_sim_s / tau_a, 0.01 * a.t_sim_s / tau_a);
+  const double front_a = a.trajectory.back().x_max_m, front_b = b.trajectory.back().x_max_m;
+  const double travel_a = a.trajectory.back().centre_m.x() - a.trajectory.front().centre_m.x();
+  const double travel_b = b.trajectory.back().centre_m.x() - b.trajectory.front().centre_m.x();
+  EXPECT_NEAR(travel_b, travel_a, 0.01 * travel_a);
+  EXPECT_NEAR(front_b, front_a, 0.01 * travel_a);
+  // Control: ΔP doubled on the × 50 cell (same density as b): it is pushed further.
+  const RunSummary c = run_for_taus(stiff_scene(50, 50.0, 2.5), taus);
+  const double travel_c = c.trajectory.back().centre_m.x() - c.trajectory.front().centre_m.x();
+  EXPECT_GT(travel_c, travel_a + 0.05 * travel_a) << "outcome " << to_string(c.outcome);
 }
 
 }  // namespace
