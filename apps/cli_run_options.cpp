@@ -38,6 +38,12 @@ void add_run_options(CLI::App* sub, RunOptions& r) {
   sub->add_option("--barrier-range-over-d", r.coupling.barrier_range_over_d,
                   "fluid–membrane barrier range [d] (0: off; keeps plasma out of and cytoplasm in the cell)")
       ->check(CLI::Range(0.0, 0.5))->capture_default_str()->group(g);
+  sub->add_option("--membrane-pressure", r.coupling.membrane_pressure_from_fluid,
+                  "own: membrane particles have their own equation of state; fluid: they take the surrounding "
+                  "fluid's pressure")
+      ->transform(CLI::CheckedTransformer(std::map<std::string, bool>{{"own", false}, {"fluid", true}}))
+      ->default_str(r.coupling.membrane_pressure_from_fluid ? "fluid" : "own")
+      ->group(g);
   sub->add_option("--background-pressure-over-dp", r.coupling.background_over_dp,
                   "SPH background pressure p_b as a multiple of ΔP [1]")
       ->check(CLI::Range(0.0, 100.0))->capture_default_str()->group(g);

@@ -109,6 +109,7 @@ std::unique_ptr<CellInFunnel> build_cell_in_funnel(const Scene& scene, const Cou
   sph::SphSettings settings =
       sph::funnel_settings(scene, funnel, seeded.spacing_m, sys->u_estimate_m_per_s, std::max(mu_in, mu_out));
   settings.membrane_wall_pairs = o.membrane_wall_contact == MembraneWallContact::Sph;
+  settings.membrane_pressure_from_fluid = o.membrane_pressure_from_fluid;
   sys->fluid = std::make_unique<sph::FluidSolver>(sph::funnel_domain(funnel, h, d), std::move(p), settings);
   set_driving_pressure(*sys, scene.membrane, o, scene.dp_pa);
   return sys;

@@ -31,6 +31,9 @@ struct CouplingOptions {
   // that gap is 0.22 µm < d); never less than `min_range_over_d`·d.
   double wall_range_over_d = 1.0;
   MembraneWallContact membrane_wall_contact = MembraneWallContact::Sph;
+  // Membrane particles' pressure: their own equation of state (paper: they are SPH particles
+  // like any other) or the surrounding fluid's (SphSettings::membrane_pressure_from_fluid).
+  bool membrane_pressure_from_fluid = false;
   double rest_gap_fraction = 0.9;
   double min_range_over_d = 0.1;
   // k_w = max(stiffness_over_ks · k_s, stiffness_over_load · ΔP d² / r_c): stiff enough to

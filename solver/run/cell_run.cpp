@@ -42,6 +42,7 @@ nlohmann::json RunOptions::to_json() const {
             {"barrier_range_over_d", coupling.barrier_range_over_d},
             {"barrier_stiffness_over_load", coupling.barrier_stiffness_over_load},
             {"background_over_dp", coupling.background_over_dp},
+            {"membrane_pressure", coupling.membrane_pressure_from_fluid ? "fluid" : "own"},
             {"velocity_margin", coupling.velocity_margin}}}};
 }
 

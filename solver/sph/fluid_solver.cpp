@@ -61,6 +61,25 @@ void FluidSolver::equation_of_state() {
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i)
     if (p_.phase[i] != Phase::Wall) p_.p_pa[i] = c2 * (p_.rho_kg_per_m3[i] - rho0) + pb;
+  if (!s_.membrane_pressure_from_fluid) return;
+  const auto& off = nl_.offsets();
+  const auto& nb = nl_.neighbours();
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    if (p_.phase[i] != Phase::Membrane) continue;
+    double sw = 0, spw = 0;
+    for (std::uint32_t k = off[i]; k < off[i + 1]; ++k) {
+      const std::uint32_t j = nb[k];
+      if (p_.phase[j] != Phase::Plasma && p_.phase[j] != Phase::Cytoplasm) continue;
+      const double rx = domain_.min_image(0, p_.x[i] - p_.x[j]), ry = domain_.min_image(1, p_.y[i] - p_.y[j]),
+                   rz = domain_.min_image(2, p_.z[i] - p_.z[j]);
+      const double w = kernel_.value(std::sqrt(rx * rx + ry * ry + rz * rz));
+      sw += w, spw += w * p_.p_pa[j];
+    }
+    if (sw <= 0) continue;
+    p_.p_pa[i] = spw / sw;
+    p_.rho_kg_per_m3[i] = rho0 + (p_.p_pa[i] - pb) / c2;
+  }
 }
 
 void FluidSolver::extrapolate_walls() {

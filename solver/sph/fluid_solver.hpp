@@ -51,6 +51,12 @@ struct SphSettings {
   // by its explicit repulsion alone, so the closest approach does not grow with d (a wall
   // particle keeps any SPH particle ≈ d/2 from the wall surface).
   bool membrane_wall_pairs = true;
+  // When true, a membrane particle takes the kernel-weighted mean pressure of the plasma and
+  // cytoplasm around it (and the matching density), instead of its own equation of state:
+  // the membrane is a sheet, not a fluid volume, so it should carry the fluid's pressure
+  // without a compressibility of its own (which acts as a spurious surface tension when
+  // the sheet stretches).
+  bool membrane_pressure_from_fluid = false;
 };
 
 struct TimeStepLimits {
