@@ -27,7 +27,7 @@ void add_run_options(CLI::App* sub, RunOptions& r) {
                   "repulsion: only the membrane–wall repulsion holds them off")
       ->transform(CLI::CheckedTransformer(std::map<std::string, MembraneWallContact>{
                       {"sph", MembraneWallContact::Sph}, {"repulsion", MembraneWallContact::Repulsion}}))
-      ->default_str(r.coupling.membrane_wall_contact == MembraneWallContact::Sph ? "sph" : "repulsion")
+      ->default_str(to_string(r.coupling.membrane_wall_contact))
       ->group(g);
   sub->add_option("--wall-stiffness-over-ks", r.coupling.wall_stiffness_over_ks,
                   "membrane–wall repulsion stiffness floor [k_s]")

@@ -21,6 +21,7 @@ namespace pcrit {
 // the pore) and the repulsion acts inside r_c. Repulsion: membrane and wall particles do not
 // interact in the SPH sums; only the repulsion (range r_c) holds the membrane off the wall.
 enum class MembraneWallContact { Sph, Repulsion };
+inline const char* to_string(MembraneWallContact c) { return c == MembraneWallContact::Sph ? "sph" : "repulsion"; }
 
 struct CouplingOptions {
   // Fluid lattice points closer than this (× d) to the membrane surface are removed: the

@@ -32,7 +32,7 @@ nlohmann::json RunOptions::to_json() const {
           {"coupling",
            {{"clearance_over_d", coupling.clearance_over_d},
             {"wall_range_over_d", coupling.wall_range_over_d},
-            {"membrane_wall_contact", coupling.membrane_wall_contact == MembraneWallContact::Sph ? "sph" : "repulsion"},
+            {"membrane_wall_contact", to_string(coupling.membrane_wall_contact)},
             {"rest_gap_fraction", coupling.rest_gap_fraction},
             {"min_range_over_d", coupling.min_range_over_d},
             {"wall_stiffness_over_ks", coupling.wall_stiffness_over_ks},

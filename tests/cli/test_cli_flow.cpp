@@ -15,7 +15,7 @@ int run(const std::string& args) {
 }  // namespace
 
 TEST(CliFlow, WritesTheIssueKeys) {
-  const std::string json = "cli_flow_test.json";
+  const std::string json = ::testing::TempDir() + "cli_flow_test.json";
   ASSERT_EQ(run(std::string("flow --config ") + PCRIT_SOURCE_DIR + "/data/scenes/wu2015.toml --d-over-r0 0.3 --dp-pa 5 --json " + json), 0);
   std::ifstream in(json);
   const nlohmann::json j = nlohmann::json::parse(in);

@@ -95,7 +95,7 @@ struct BarrierBox {
   std::vector<std::uint32_t> vertex_id{0, 1, 2, 3};
   MembraneBarrierParams params{0.3e-6, 2e-6};
   Vec3 centre, normal;
-  explicit BarrierBox() {
+  BarrierBox() {
     x_m = {Vec3(10e-6, 10e-6, 10e-6), Vec3(14e-6, 10e-6, 10e-6), Vec3(10e-6, 14e-6, 10e-6), Vec3(10e-6, 10e-6, 14e-6)};
     mesh.rest_vertices_m = x_m;
     mesh.triangles = {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}};  // outward
