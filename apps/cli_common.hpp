@@ -59,5 +59,6 @@ Command register_fit(CLI::App& app);
 Command register_design(CLI::App& app);
 Command register_isostiffness(CLI::App& app);
 Command register_flow(CLI::App& app);
+Command register_quasi_static(CLI::App& app);
 
 }  // namespace pcrit::cli

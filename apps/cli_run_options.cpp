@@ -20,7 +20,7 @@ void add_run_options(CLI::App* sub, RunOptions& r) {
       ->check(CLI::Range(0.01, 10.0))->capture_default_str()->group(g);
   sub->add_option("--substep-safety", r.substep_safety, "membrane sub-step as a fraction of the Verlet limit 2/ω [1]")
       ->check(CLI::Range(0.01, 0.95))->capture_default_str()->group(g);
-  sub->add_option("--wall-range-over-d", r.coupling.wall_range_over_d, "membrane–wall repulsion range [d] (paper: 1)")
+  sub->add_option("--wall-range-over-d", r.coupling.wall.range_over_d, "membrane–wall repulsion range [d] (paper: 1)")
       ->check(CLI::Range(0.05, 3.0))->capture_default_str()->group(g);
   sub->add_option("--membrane-wall-contact", r.coupling.membrane_wall_contact,
                   "sph: membrane particles also feel the wall particles' SPH forces (stay ≈ d/2 off the wall); "
@@ -29,7 +29,7 @@ void add_run_options(CLI::App* sub, RunOptions& r) {
                       {"sph", MembraneWallContact::Sph}, {"repulsion", MembraneWallContact::Repulsion}}))
       ->default_str(to_string(r.coupling.membrane_wall_contact))
       ->group(g);
-  sub->add_option("--wall-stiffness-over-ks", r.coupling.wall_stiffness_over_ks,
+  sub->add_option("--wall-stiffness-over-ks", r.coupling.wall.stiffness_over_ks,
                   "membrane–wall repulsion stiffness floor [k_s]")
       ->check(CLI::Range(0.1, 1e4))->capture_default_str()->group(g);
   sub->add_option("--fluid-wall-range-over-d", r.coupling.fluid_wall_range_over_d,

@@ -21,7 +21,7 @@ int main(int argc, char** argv) {
       cli::register_geometry(app), cli::register_stretch(app),  cli::register_flow(app),
       cli::register_simulate(app), cli::register_critical(app), cli::register_sweep(app),
       cli::register_predict(app),  cli::register_young_laplace(app), cli::register_fit(app),
-      cli::register_design(app),   cli::register_isostiffness(app)};
+      cli::register_design(app),   cli::register_isostiffness(app), cli::register_quasi_static(app)};
 
   install_interrupt_handlers();
   try {

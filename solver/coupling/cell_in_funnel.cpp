@@ -100,7 +100,8 @@ std::unique_ptr<CellInFunnel> build_cell_in_funnel(const Scene& scene, const Cou
 
   // Wall repulsion (see CouplingOptions).
   const double rest_gap = 0.5 * (funnel.thickness_m() - (z_hi - z_lo));
-  sys->wall.range_m = std::max(o.min_range_over_d * d, std::min(o.wall_range_over_d * d, o.rest_gap_fraction * rest_gap));
+  sys->wall.range_m =
+      o.wall.range_m(d, rest_gap);
   sys->fluid_wall.range_m = o.fluid_wall_range_over_d * d;
   sys->barrier.range_m = o.barrier_range_over_d * d;
 
@@ -118,8 +119,7 @@ std::unique_ptr<CellInFunnel> build_cell_in_funnel(const Scene& scene, const Cou
 void set_driving_pressure(CellInFunnel& sys, const MembraneParams& membrane, const CouplingOptions& o, double dp_pa) {
   const double d = sys.spacing_m;
   sys.g_m_per_s2 = dp_pa / (sys.rho0_kg_per_m3 * sys.funnel.length_m());  // ΔP = ρ g L with the scaled density
-  sys.wall.stiffness_n_per_m = std::max(o.wall_stiffness_over_ks * membrane.ks_n_per_m(),
-                                        o.wall_stiffness_over_load * dp_pa * d * d / sys.wall.range_m);
+  sys.wall.stiffness_n_per_m = o.wall.stiffness_n_per_m(membrane.ks_n_per_m(), dp_pa, d, sys.wall.range_m);
   sys.fluid_wall.stiffness_n_per_m = o.fluid_wall_stiffness_over_load * dp_pa * d;
   sys.barrier.stiffness_n_per_m = o.barrier_stiffness_over_load * dp_pa * d;
   sys.fluid->set_body_accel(Vec3(sys.g_m_per_s2, 0, 0));

@@ -27,20 +27,11 @@ struct CouplingOptions {
   // Fluid lattice points closer than this (× d) to the membrane surface are removed: the
   // membrane particles carry that shell's volume (mass ρ0 · A_k · d per vertex).
   double clearance_over_d = 0.5;
-  // Repulsion range: d (paper), but never more than `rest_gap_fraction` of the gap the
-  // undeformed cell leaves to the z walls, so the cell is not squeezed at rest (at T = 3 µm
-  // that gap is 0.22 µm < d); never less than `min_range_over_d`·d.
-  double wall_range_over_d = 1.0;
+  MembraneWallRule wall;  // membrane–wall repulsion range and stiffness (wall_repulsion.hpp)
   MembraneWallContact membrane_wall_contact = MembraneWallContact::Sph;
   // Membrane particles' pressure: their own equation of state (paper: they are SPH particles
   // like any other) or the surrounding fluid's (SphSettings::membrane_pressure_from_fluid).
   bool membrane_pressure_from_fluid = false;
-  double rest_gap_fraction = 0.9;
-  double min_range_over_d = 0.1;
-  // k_w = max(stiffness_over_ks · k_s, stiffness_over_load · ΔP d² / r_c): stiff enough to
-  // hold the pressure load on a vertex at a fraction of r_c; scales with G_s and ΔP together.
-  double wall_stiffness_over_ks = 10.0;
-  double wall_stiffness_over_load = 10.0;
   // Fluid–wall safety repulsion (not in the paper): plasma squeezed between the cell and a
   // wall at T = 3 µm was pushed into the wall (guard particle_in_wall at d = 0.15 R0,
   // 2026-12-13). Range fluid_wall_range_over_d·d (below the lattice's own d/2 distance from

@@ -1,6 +1,16 @@
 #include "solver/coupling/wall_repulsion.hpp"
 
+#include <algorithm>
+
 namespace pcrit {
+
+double MembraneWallRule::range_m(double d, double rest_gap_m) const {
+  return std::max(min_range_over_d * d, std::min(range_over_d * d, rest_gap_fraction * rest_gap_m));
+}
+
+double MembraneWallRule::stiffness_n_per_m(double ks_n_per_m, double dp_pa, double d, double range_m) const {
+  return std::max(stiffness_over_ks * ks_n_per_m, stiffness_over_load * dp_pa * d * d / range_m);
+}
 
 Vec3 wall_repulsion_force(const Funnel& funnel, const WallRepulsionParams& w, const Vec3& p, double* energy) {
   const double s = -funnel.sdf(p);

@@ -1,0 +1,32 @@
+#pragma once
+// Mechanical equilibrium of a membrane under a conservative load: minimise Π(x) with NLopt's
+// L-BFGS until the largest residual force |−∇Π| on any vertex is below a tolerance. Shared by
+// the optical-tweezers stretch and the quasi-static push through the funnel.
+#include <functional>
+
+#include "solver/common/types.hpp"
+
+namespace pcrit {
+
+// Returns Π(x) [J] and writes f = −∇Π [N] (f has x's size on entry).
+using PotentialAndForces = std::function<double(const Vec3List& x, Vec3List& f)>;
+
+struct EquilibriumSettings {
+  double residual_tol_n = 0.0;
+  int max_evaluations = 400000;
+  // Scales that make variables and gradient O(1) for the optimiser.
+  double length_scale_m = 1e-6;
+  double energy_scale_j = 1e-18;
+};
+
+struct Equilibrium {
+  Vec3List x_m;             // the equilibrium (or the last iterate when not converged)
+  bool converged = false;
+  bool nonfinite = false;   // Π or a force was NaN/Inf: x_m is the last finite iterate
+  int evaluations = 0;
+  double residual_n = 0.0;  // largest vertex residual at x_m
+};
+
+Equilibrium solve_equilibrium(const PotentialAndForces& potential, const Vec3List& x0_m, const EquilibriumSettings& s);
+
+}  // namespace pcrit

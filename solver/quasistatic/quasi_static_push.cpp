@@ -1,0 +1,220 @@
+#include "solver/quasistatic/quasi_static_push.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "solver/common/errors.hpp"
+#include "solver/common/interrupt.hpp"
+#include "solver/membrane/stretch.hpp"
+#include "solver/quasistatic/upstream_volume.hpp"
+
+namespace pcrit {
+
+const char* to_string(QuasiStaticOutcome o) {
+  switch (o) {
+    case QuasiStaticOutcome::Blocked: return "blocked";
+    case QuasiStaticOutcome::Passed: return "passed";
+    default: return "undecided";
+  }
+}
+
+namespace {
+double min_x(const Vec3List& x) {
+  double v = std::numeric_limits<double>::max();
+  for (const auto& p : x) v = std::min(v, p.x());
+  return v;
+}
+double max_x(const Vec3List& x) {
+  double v = std::numeric_limits<double>::lowest();
+  for (const auto& p : x) v = std::max(v, p.x());
+  return v;
+}
+}  // namespace
+
+QuasiStaticPush::QuasiStaticPush(const Scene& scene, const QuasiStaticOptions& o)
+    : funnel_(scene.geometry),
+      model_(build_evans_fung_mesh(scene.membrane.shape, scene.spacing_m()), scene.membrane),
+      o_(o),
+      d_(scene.spacing_m()) {
+  // The unloaded equilibrium, lying flat, centred in the chamber (as the coupled run starts).
+  start_ = relaxed_shape_m(model_);
+  double z_lo = 0, z_hi = 0;
+  for (auto& p : start_) {
+    p += Vec3(funnel_.chamber_centre_x_m(), 0, 0);
+    z_lo = std::min(z_lo, p.z());
+    z_hi = std::max(z_hi, p.z());
+  }
+  wall_.range_m = o_.wall.range_m(d_, 0.5 * (funnel_.thickness_m() - (z_hi - z_lo)));
+  // Slide it downstream until the rim is within r_c of the taper's side walls (the fluid would
+  // carry it there; without a seal there is no pressure difference to push it).
+  auto clearance = [&](double shift) {
+    double c = std::numeric_limits<double>::max();
+    for (const auto& p : start_) c = std::min(c, funnel_.half_width_m(p.x() + shift) - std::abs(p.y()));
+    return c - wall_.range_m;
+  };
+  double lo = 0.0, hi = 0.0;
+  while (clearance(hi) > 0) {
+    lo = hi;
+    hi += 0.1 * d_;
+    if (hi > funnel_.length_m()) throw InputError("the cell does not touch the funnel's side walls: w too large");
+  }
+  for (int k = 0; k < 50; ++k) (clearance(0.5 * (lo + hi)) > 0 ? lo : hi) = 0.5 * (lo + hi);
+  for (auto& p : start_) p.x() += hi;
+}
+
+double QuasiStaticPush::contact_weight(const Vec3& p) const {
+  // 1 within r_c of a side wall, 0 beyond r_c + margin, smoothstep between.
+  const double gap = funnel_.half_width_m(p.x()) - std::abs(p.y());
+  const double g0 = wall_.range_m, g1 = wall_.range_m + o_.seal_margin_over_d * d_;
+  if (gap <= g0) return 1.0;
+  if (gap >= g1) return 0.0;
+  const double u = (g1 - gap) / (g1 - g0);
+  return u * u * (3.0 - 2.0 * u);
+}
+
+std::optional<double> QuasiStaticPush::seal_x_m(const Vec3List& x) const {
+  // Per side, the most downstream contact, a vertex counted back by (1 − weight) · 2d so that
+  // the seal moves continuously as contacts come and go; the seal needs both sides.
+  const double lowest = std::numeric_limits<double>::lowest();
+  double plus = lowest, minus = lowest;
+  for (const auto& p : x) {
+    const double c = contact_weight(p);
+    if (c <= 0.0) continue;
+    double& side = p.y() > 0 ? plus : minus;
+    side = std::max(side, p.x() - (1.0 - c) * 2.0 * d_);
+  }
+  if (plus == lowest || minus == lowest) return std::nullopt;
+  return std::min(plus, minus);
+}
+
+QuasiStaticState QuasiStaticPush::solve(double dp_pa, const Vec3List& x0) const {
+  const MembraneMesh& mesh = model_.mesh();
+  const size_t n = x0.size();
+  WallRepulsionParams wall = wall_;
+  wall.stiffness_n_per_m = o_.wall.stiffness_n_per_m(model_.params().ks_n_per_m(), dp_pa, d_, wall.range_m);
+  const WallRepulsion repulsion(funnel_, wall);
+  const double width = o_.step_width_over_d * d_;
+  const double tip = funnel_.tip_x_m();
+  const double tol = o_.residual_over_gs_d * model_.params().gs_n_per_m * d_;
+
+  QuasiStaticState s;
+  s.dp_pa = dp_pa;
+  s.x_m = x0;
+  s.outcome = QuasiStaticOutcome::Undecided;
+  Vec3List f(n), grad, v(n, Vec3::Zero());
+  std::optional<double> seal;
+  // Forces with the seal read from the current shape: the pressure load −ΔP ∇V_up(x_s).
+  auto forces = [&](const Vec3List& x) {
+    model_.forces(x, f);
+    repulsion(x, f);
+    seal = seal_x_m(x);
+    if (seal) {
+      upstream_volume_m3(mesh, x, *seal, width, &grad);
+      for (size_t k = 0; k < n; ++k) f[k] -= dp_pa * grad[k];
+    }
+    double r = 0.0;
+    for (const auto& fk : f) r = std::max(r, fk.norm());
+    return r;
+  };
+  // FIRE (Bitzek et al., PRL 97, 170201, 2006) with unit masses: damped dynamics that only
+  // needs forces (the seal makes the load non-conservative) and stops in the nearest
+  // equilibrium. The step starts from the stiffest spring-like term and is capped so no
+  // vertex moves more than 0.05 d per step.
+  const MembraneParams& mp = model_.params();
+  const double k_max = std::max({mp.ks_n_per_m(), mp.kd_n_per_m(), wall.stiffness_n_per_m, mp.kv_pa() * d_});
+  const double dt0 = 0.2 / std::sqrt(k_max), dt_max = 10.0 * dt0, max_move = 0.05 * d_;
+  double dt = dt0, alpha = 0.1;
+  int since_negative = 0;
+  double r = forces(s.x_m);
+  for (s.evaluations = 1; s.evaluations <= o_.max_evaluations; ++s.evaluations) {
+    if ((s.evaluations & 1023) == 0) throw_if_interrupted();
+    if (min_x(s.x_m) > tip) {
+      s.outcome = QuasiStaticOutcome::Passed;
+      break;
+    }
+    if (r < tol) {
+      s.outcome = seal ? QuasiStaticOutcome::Blocked : QuasiStaticOutcome::Undecided;
+      break;
+    }
+    double power = 0.0, vn = 0.0, fn = 0.0;
+    for (size_t k = 0; k < n; ++k) {
+      power += f[k].dot(v[k]);
+      vn += v[k].squaredNorm();
+      fn += f[k].squaredNorm();
+    }
+    vn = std::sqrt(vn);
+    fn = std::sqrt(fn);
+    if (power > 0) {
+      for (size_t k = 0; k < n; ++k) v[k] = (1 - alpha) * v[k] + alpha * vn / fn * f[k];
+      if (++since_negative > 5) {
+        dt = std::min(dt * 1.1, dt_max);
+        alpha *= 0.99;
+      }
+    } else {
+      since_negative = 0;
+      dt *= 0.5;
+      alpha = 0.1;
+      std::fill(v.begin(), v.end(), Vec3::Zero());
+    }
+    double vmax = 0.0;
+    for (size_t k = 0; k < n; ++k) {
+      v[k] += dt * f[k];
+      vmax = std::max(vmax, v[k].norm());
+    }
+    const double h = vmax * dt > max_move ? max_move / vmax : dt;
+    for (size_t k = 0; k < n; ++k) s.x_m[k] += h * v[k];
+    r = forces(s.x_m);
+    if (!std::isfinite(r)) throw NumericalError("quasi-static-finite", s.evaluations, "a force is not finite");
+  }
+  s.seal_x_m = seal.value_or(std::numeric_limits<double>::quiet_NaN());
+  s.front_x_m = max_x(s.x_m);
+  s.rear_x_m = min_x(s.x_m);
+  s.upstream_volume_fraction = upstream_volume_m3(mesh, s.x_m, tip, 1e-3 * d_) / model_.volume_m3(s.x_m);
+  s.energies = model_.energies(s.x_m);
+  Vec3List scratch(s.x_m.size(), Vec3::Zero());
+  s.wall_energy_j = repulsion(s.x_m, scratch);
+  for (const auto& e : mesh.edges) {
+    const double l0 = (mesh.rest_vertices_m[e[1]] - mesh.rest_vertices_m[e[0]]).norm();
+    s.max_strain = std::max(s.max_strain, std::abs((s.x_m[e[1]] - s.x_m[e[0]]).norm() / l0 - 1.0));
+  }
+  s.area_change = model_.area_m2(s.x_m) / model_.rest_area_m2() - 1.0;
+  s.volume_change = model_.volume_m3(s.x_m) / model_.rest_volume_m3() - 1.0;
+  return s;
+}
+
+QuasiStaticCritical QuasiStaticPush::critical(const std::function<void(const QuasiStaticState&)>& on_state) const {
+  QuasiStaticCritical out;
+  Vec3List x = start_;
+  double dp = 0.0;
+  while (true) {
+    dp += o_.dp_step_pa;
+    if (dp > o_.dp_max_pa + 1e-12) return out;  // no passage up to dp_max
+    QuasiStaticState s = solve(dp, x);
+    if (on_state) on_state(s);
+    out.path.push_back(s);
+    if (s.outcome != QuasiStaticOutcome::Blocked) break;
+    x = s.x_m;
+    out.highest_blocked = s;
+  }
+  // Bracket [highest blocked, first not blocked]; bisect from the highest blocked state.
+  double lo = out.highest_blocked ? out.highest_blocked->dp_pa : 0.0, hi = dp;
+  while ((hi - lo) / hi > o_.rel_tol) {
+    const double mid = 0.5 * (lo + hi);
+    QuasiStaticState s = solve(mid, out.highest_blocked ? out.highest_blocked->x_m : start_);
+    if (on_state) on_state(s);
+    out.path.push_back(s);
+    if (s.outcome == QuasiStaticOutcome::Blocked) {
+      lo = mid;
+      out.highest_blocked = s;
+    } else {
+      hi = mid;
+    }
+  }
+  out.bracket_lo_pa = lo;
+  out.bracket_hi_pa = hi;
+  out.dp_c_pa = 0.5 * (lo + hi);
+  return out;
+}
+
+}  // namespace pcrit

@@ -1,0 +1,92 @@
+#pragma once
+// Quasi-static push of the cell through the funnel, membrane only (no fluid): an independent
+// reference for what the membrane model alone (paper Eqs. 2–6 + the membrane–wall repulsion)
+// needs to pass the constriction, free of every SPH choice.
+//
+// The fluid is replaced by the pressure field of a cell that plugs the channel: upstream of the
+// seal the plasma is at ΔP, downstream at 0, the cytoplasm's pressure is the volume penalty's.
+// The seal x_s is the most downstream point at which the membrane touches both side walls
+// (side gap < r_c + seal margin: a film thinner than that is taken not to drain); it is re-read
+// from the shape at every step, so the load −ΔP ∇V_up(x_s) (upstream_volume.hpp) follows the
+// cell and is not conservative. At a given ΔP the membrane (E_m + wall repulsion + load) is
+// relaxed with FIRE until the largest vertex force is below the tolerance (blocked: an
+// equilibrium exists) or the whole cell is downstream of the tip (passed). ΔP is raised in
+// steps from the previous equilibrium (quasi-static loading); the first passing step brackets
+// ΔP_c, which is then bisected from the highest blocked state.
+#include <functional>
+#include <optional>
+#include <vector>
+
+#include "solver/common/types.hpp"
+#include "solver/coupling/wall_repulsion.hpp"
+#include "solver/geometry/funnel.hpp"
+#include "solver/membrane/membrane_model.hpp"
+#include "solver/scene/scene.hpp"
+
+namespace pcrit {
+
+struct QuasiStaticOptions {
+  MembraneWallRule wall;                // same rule and defaults as the coupled run
+  double seal_margin_over_d = 0.25;     // side gap counted as sealed: r_c + margin
+  double step_width_over_d = 0.25;      // smoothing of the pressure step (upstream_volume.hpp)
+  double residual_over_gs_d = 1e-3;     // equilibrium: largest vertex residual < this · G_s d
+  int max_evaluations = 300000;         // FIRE steps per ΔP; more: "undecided" (still creeping)
+  double dp_step_pa = 0.5;              // loading increment of the continuation
+  double dp_max_pa = 60.0;              // give up (no passage) above this
+  double rel_tol = 0.02;                // bisection: stop when (hi − lo) / hi < rel_tol
+};
+
+enum class QuasiStaticOutcome { Blocked, Passed, Undecided };
+const char* to_string(QuasiStaticOutcome o);
+
+struct QuasiStaticState {
+  double dp_pa = 0.0;
+  QuasiStaticOutcome outcome = QuasiStaticOutcome::Blocked;
+  Vec3List x_m;                  // equilibrium (blocked) or last state
+  double seal_x_m = 0.0;         // x_s
+  double front_x_m = 0.0, rear_x_m = 0.0;
+  double upstream_volume_fraction = 1.0;  // V_up(x_tip) / V
+  MembraneEnergies energies;
+  double wall_energy_j = 0.0;
+  double max_strain = 0.0;       // largest |L/L0 − 1| over the springs
+  double area_change = 0.0, volume_change = 0.0;
+  int evaluations = 0;
+};
+
+struct QuasiStaticCritical {
+  std::optional<double> dp_c_pa;        // none: no passage up to dp_max
+  double bracket_lo_pa = 0.0, bracket_hi_pa = 0.0;
+  std::vector<QuasiStaticState> path;   // every ΔP evaluated, in order
+  std::optional<QuasiStaticState> highest_blocked;
+};
+
+class QuasiStaticPush {
+ public:
+  QuasiStaticPush(const Scene& scene, const QuasiStaticOptions& options);
+
+  // The relaxed cell moved along x until its rim touches the taper's side walls.
+  const Vec3List& start_m() const { return start_; }
+  // Equilibrium at ΔP from x0 (quasi-static: x0 should be the equilibrium of a lower ΔP).
+  QuasiStaticState solve(double dp_pa, const Vec3List& x0_m) const;
+  // Continuation from 0 in dp_step increments, then bisection to rel_tol; on_state (if set)
+  // sees each ΔP's result as it is found (progress).
+  QuasiStaticCritical critical(const std::function<void(const QuasiStaticState&)>& on_state = {}) const;
+
+  // Seal x_s of a shape (none if the membrane does not touch both side walls).
+  std::optional<double> seal_x_m(const Vec3List& x) const;
+  // 1 where a vertex touches a side wall (within r_c), 0 beyond r_c + seal margin.
+  double contact_weight(const Vec3& p) const;
+  const Funnel& funnel() const { return funnel_; }
+  const MembraneModel& membrane() const { return model_; }
+  double wall_range_m() const { return wall_.range_m; }
+
+ private:
+  Funnel funnel_;
+  MembraneModel model_;
+  QuasiStaticOptions o_;
+  double d_;
+  WallRepulsionParams wall_;  // stiffness set per ΔP
+  Vec3List start_;
+};
+
+}  // namespace pcrit

@@ -1,0 +1,83 @@
+// Quasi-static push (membrane only): the pressure-step potential against the exact cap volume
+// of a sphere and against finite differences; the start state and the seal.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "solver/membrane/mesh.hpp"
+#include "solver/quasistatic/quasi_static_push.hpp"
+#include "solver/quasistatic/upstream_volume.hpp"
+
+using namespace pcrit;
+
+namespace {
+
+// Evans–Fung with C0 = 2 R0, C1 = C2 = 0 is the sphere of radius R0.
+MembraneMesh sphere(double r_m, double edge_m) {
+  EvansFungShape s;
+  s.r0_m = r_m;
+  s.c0_m = 2 * r_m;
+  s.c1_m = 0;
+  s.c2_m = 0;
+  return build_evans_fung_mesh(s, edge_m);
+}
+
+}  // namespace
+
+TEST(UpstreamVolume, MatchesTheSphericalCapAndTheWholeVolume) {
+  const double r = 3e-6;
+  const MembraneMesh m = sphere(r, 0.15e-6);
+  const Vec3List& x = m.rest_vertices_m;
+  const double v = mesh_volume_m3(m, x);
+  EXPECT_NEAR(upstream_volume_m3(m, x, 2 * r, 1e-9), v, 1e-6 * v);  // plane beyond the cell
+  EXPECT_NEAR(upstream_volume_m3(m, x, -2 * r, 1e-9), 0.0, 1e-6 * v);
+  for (double a : {-0.6, -0.2, 0.0, 0.3, 0.7}) {
+    const double h = r * (1 + a);  // cap upstream of x = a r
+    const double exact = M_PI * h * h * (3 * r - h) / 3;
+    // Mesh volume vs sphere (≈ 0.2 %) plus the centroid rule on cut triangles.
+    EXPECT_NEAR(upstream_volume_m3(m, x, a * r, 0.02 * r), exact, 0.01 * 4.19 * r * r * r) << "a = " << a;
+  }
+}
+
+TEST(UpstreamVolume, GradientMatchesFiniteDifferences) {
+  const EvansFungShape shape;
+  const MembraneMesh m = build_evans_fung_mesh(shape, 0.3 * shape.r0_m);
+  Vec3List x = m.rest_vertices_m;
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (auto& p : x) p += 0.05e-6 * Vec3(u(rng), u(rng), u(rng));
+  const double xs = 0.4e-6, w = 0.3e-6, eps = 1e-11;
+  Vec3List g;
+  upstream_volume_m3(m, x, xs, w, &g);
+  double worst = 0, scale = 0;
+  for (size_t k = 0; k < x.size(); ++k)
+    for (int c = 0; c < 3; ++c) {
+      Vec3List xp = x, xm = x;
+      xp[k][c] += eps;
+      xm[k][c] -= eps;
+      const double fd = (upstream_volume_m3(m, xp, xs, w) - upstream_volume_m3(m, xm, xs, w)) / (2 * eps);
+      worst = std::max(worst, std::abs(fd - g[k][c]));
+      scale = std::max(scale, std::abs(g[k][c]));
+    }
+  EXPECT_LT(worst, 1e-6 * scale);
+}
+
+TEST(QuasiStaticPush, StartsTouchingBothSideWallsAndRestsAtZeroPressure) {
+  Scene scene;
+  scene.d_over_r0 = 0.3;
+  const QuasiStaticPush push(scene, QuasiStaticOptions{});
+  const Vec3List& x = push.start_m();
+  double min_gap = 1e9;
+  for (const auto& p : x) min_gap = std::min(min_gap, push.funnel().half_width_m(p.x()) - std::abs(p.y()));
+  // Just touching: inside the repulsion range, not through it (the rim meets the taper at the
+  // shoulder, so the gap jumps there rather than closing continuously).
+  EXPECT_LE(min_gap, push.wall_range_m());
+  EXPECT_GT(min_gap, 0.8 * push.wall_range_m());
+  ASSERT_TRUE(push.seal_x_m(x).has_value());
+  EXPECT_LT(*push.seal_x_m(x), push.funnel().tip_x_m());
+  const QuasiStaticState s = push.solve(0.0, x);
+  EXPECT_EQ(s.outcome, QuasiStaticOutcome::Blocked);
+  EXPECT_LT(s.max_strain, 0.05);  // the relaxed shape's own strain (flat bending reference) and the touch
+}
+
