@@ -1,6 +1,6 @@
 // Quasi-static push (membrane only), coarse mesh: a wide pore passes at a low pressure, a rigid
-// cell blocks at every pressure in range, and ΔP_c scales with (G_s, κ) as the quasi-static
-// limit requires (DESIGN §3).
+// cell blocks at every pressure in range, and the equilibria scale with (G_s, κ, ΔP) as the
+// quasi-static limit requires (DESIGN §3).
 #include <gtest/gtest.h>
 
 #include "solver/quasistatic/quasi_static_push.hpp"
@@ -31,21 +31,27 @@ TEST(QuasiStaticPush, AWidePorePassesAndARigidCellBlocks) {
   EXPECT_FALSE(rigid.dp_c_pa.has_value());
 }
 
-TEST(QuasiStaticPush, DoublingModuliDoublesTheCriticalPressure) {
+// Every term scales with (G_s, κ, ΔP) together, so the blocked equilibrium at (2 G_s, 2 κ, 2 ΔP)
+// is the one at (G_s, κ, ΔP): the exact form of ΔP_c = (G_s/R0) F(…). (ΔP_c itself is found to
+// within the budget-limited creep band near the threshold, docs/results.md, so the test compares
+// equilibria.) The control, ΔP doubled alone, must move the cell measurably.
+TEST(QuasiStaticPush, DoublingModuliAndPressureGivesTheSameEquilibrium) {
   Scene scene;
   scene.d_over_r0 = 0.3;
   scene.geometry.w_m = 3.0e-6;
-  QuasiStaticOptions o = coarse_options();
-  o.dp_max_pa = 40.0;
-  o.rel_tol = 0.02;
-  const QuasiStaticCritical base = QuasiStaticPush(scene, o).critical();
+  const QuasiStaticOptions o = coarse_options();
+  const QuasiStaticPush base(scene, o);
+  const QuasiStaticState b = base.solve(2.0, base.start_m());
+  const QuasiStaticState control = base.solve(4.0, base.start_m());
   scene.membrane.gs_n_per_m *= 2;
   scene.membrane.kappa_j *= 2;
-  o.dp_step_pa *= 2;
-  o.dp_max_pa *= 2;
-  const QuasiStaticCritical doubled = QuasiStaticPush(scene, o).critical();
-  ASSERT_TRUE(base.dp_c_pa.has_value());
-  ASSERT_TRUE(doubled.dp_c_pa.has_value());
-  EXPECT_GT(*base.dp_c_pa, o.dp_step_pa / 2);  // not the first step: the test can tell
-  EXPECT_NEAR(*doubled.dp_c_pa / *base.dp_c_pa, 2.0, 2.0 * 2 * o.rel_tol);
+  const QuasiStaticPush doubled(scene, o);
+  const QuasiStaticState s = doubled.solve(4.0, doubled.start_m());
+  ASSERT_EQ(b.outcome, QuasiStaticOutcome::Blocked);
+  ASSERT_EQ(s.outcome, QuasiStaticOutcome::Blocked);
+  const double d = scene.spacing_m();
+  double worst = 0;
+  for (size_t k = 0; k < b.x_m.size(); ++k) worst = std::max(worst, (b.x_m[k] - s.x_m[k]).norm());
+  EXPECT_LT(worst, 1e-2 * d);
+  EXPECT_GT(control.front_x_m - b.front_x_m, 0.5 * d) << "doubling ΔP alone must push the cell on";
 }
