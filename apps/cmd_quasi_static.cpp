@@ -28,7 +28,8 @@ nlohmann::json state_json(const QuasiStaticState& s) {
           {"max_strain", s.max_strain},
           {"area_change", s.area_change},
           {"volume_change", s.volume_change},
-          {"fire_steps", s.evaluations}};
+          {"fire_steps", s.evaluations},
+          {"stalled", s.stalled}};
 }
 }  // namespace
 
@@ -68,9 +69,9 @@ Command register_quasi_static(CLI::App& app) {
                          push.wall_range_m() / kUm);
             const QuasiStaticCritical r = push.critical([](const QuasiStaticState& s) {
               std::printf("ΔP = %7.3f Pa  %-9s front %.2f µm  rear %.2f µm  seal %.2f µm  upstream %.3f  strain %.2f  "
-                          "(%d steps)\n",
+                          "(%d steps%s)\n",
                           s.dp_pa, to_string(s.outcome), s.front_x_m / kUm, s.rear_x_m / kUm, s.seal_x_m / kUm,
-                          s.upstream_volume_fraction, s.max_strain, s.evaluations);
+                          s.upstream_volume_fraction, s.max_strain, s.evaluations, s.stalled ? ", stalled" : "");
               std::fflush(stdout);
             });
             nlohmann::json path = nlohmann::json::array();

@@ -127,8 +127,27 @@ QuasiStaticState QuasiStaticPush::solve(double dp_pa, const Vec3List& x0) const 
   double dt = dt0, alpha = 0.1;
   int since_negative = 0;
   double r = forces(s.x_m);
+  // Stagnation (DESIGN §5's blocked test, in FIRE steps): the centroid moved less than
+  // stall_over_d · d over the last stall_window steps. Near the threshold the seal, re-read
+  // from the shape, keeps a residual above the tolerance while the cell no longer moves.
+  std::vector<double> centroid_history;
+  auto centroid_x = [&] {
+    double c = 0;
+    for (const auto& p : s.x_m) c += p.x();
+    return c / static_cast<double>(n);
+  };
+  const int window_chunk = std::max(1, o_.stall_window / 2);
   for (s.evaluations = 1; s.evaluations <= o_.max_evaluations; ++s.evaluations) {
     if ((s.evaluations & 1023) == 0) throw_if_interrupted();
+    if (s.evaluations % window_chunk == 0) {
+      centroid_history.push_back(centroid_x());
+      const size_t m = centroid_history.size();
+      if (m >= 3 && std::abs(centroid_history[m - 1] - centroid_history[m - 3]) < o_.stall_over_d * d_ && seal) {
+        s.outcome = QuasiStaticOutcome::Blocked;
+        s.stalled = true;
+        break;
+      }
+    }
     if (min_x(s.x_m) > tip) {
       s.outcome = QuasiStaticOutcome::Passed;
       break;

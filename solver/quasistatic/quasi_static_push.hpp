@@ -9,8 +9,8 @@
 // (side gap < r_c + seal margin: a film thinner than that is taken not to drain); it is re-read
 // from the shape at every step, so the load −ΔP ∇V_up(x_s) (upstream_volume.hpp) follows the
 // cell and is not conservative. At a given ΔP the membrane (E_m + wall repulsion + load) is
-// relaxed with FIRE until the largest vertex force is below the tolerance (blocked: an
-// equilibrium exists) or the whole cell is downstream of the tip (passed). ΔP is raised in
+// relaxed with FIRE until the largest vertex force is below the tolerance or the cell stops
+// moving (blocked) or the whole cell is downstream of the tip (passed). ΔP is raised in
 // steps from the previous equilibrium (quasi-static loading); the first passing step brackets
 // ΔP_c, which is then bisected from the highest blocked state.
 #include <functional>
@@ -31,6 +31,8 @@ struct QuasiStaticOptions {
   double step_width_over_d = 0.25;      // smoothing of the pressure step (upstream_volume.hpp)
   double residual_over_gs_d = 1e-3;     // equilibrium: largest vertex residual < this · G_s d
   int max_evaluations = 300000;         // FIRE steps per ΔP; more: "undecided" (still creeping)
+  int stall_window = 50000;             // blocked also when the centroid moves less than
+  double stall_over_d = 0.01;           //   stall_over_d · d over stall_window FIRE steps
   double dp_step_pa = 0.5;              // loading increment of the continuation
   double dp_max_pa = 60.0;              // give up (no passage) above this
   double rel_tol = 0.02;                // bisection: stop when (hi − lo) / hi < rel_tol
@@ -51,6 +53,7 @@ struct QuasiStaticState {
   double max_strain = 0.0;       // largest |L/L0 − 1| over the springs
   double area_change = 0.0, volume_change = 0.0;
   int evaluations = 0;
+  bool stalled = false;          // blocked by the stagnation test, not the residual test
 };
 
 struct QuasiStaticCritical {
