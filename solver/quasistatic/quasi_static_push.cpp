@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <string>
 
 #include "solver/common/errors.hpp"
 #include "solver/common/interrupt.hpp"
@@ -57,7 +58,10 @@ QuasiStaticPush::QuasiStaticPush(const Scene& scene, const QuasiStaticOptions& o
   while (clearance(hi) > 0) {
     lo = hi;
     hi += 0.1 * d_;
-    if (hi > funnel_.length_m()) throw InputError("the cell does not touch the funnel's side walls: w too large");
+    if (hi > funnel_.length_m())
+      throw InputError("--w-um: the cell never touches the taper's side walls (taper entry " +
+                       std::to_string(funnel_.taper_start_width_m() * 1e6) +
+                       " µm wide); the quasi-static push needs w + 2 l2 tan θ below the cell's diameter");
   }
   for (int k = 0; k < 50; ++k) (clearance(0.5 * (lo + hi)) > 0 ? lo : hi) = 0.5 * (lo + hi);
   for (auto& p : start_) p.x() += hi;

@@ -79,4 +79,12 @@ TEST(GeometryCli, HelpSaysWhatItDoesWithUnits) {
 TEST(GeometryCli, NoSubcommandIsBadInput) { EXPECT_EQ(run_pcrit("").exit_code, 2); }
 
 }  // namespace
+
+TEST(QuasiStaticCli, AWidthTheCellNeverTouchesIsBadInput) {
+  const CliResult r = run_pcrit("quasi-static --d-over-r0 0.3 --w-um 9");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("--w-um"), std::string::npos) << r.output;
+  EXPECT_EQ(run_pcrit("quasi-static --dp-step-pa 0").exit_code, 2);  // below the range
+}
+
 }  // namespace pcrit::test
