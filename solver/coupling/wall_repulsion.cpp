@@ -4,8 +4,14 @@
 
 namespace pcrit {
 
-double MembraneWallRule::range_m(double d, double rest_gap_m) const {
-  return std::max(min_range_over_d * d, std::min(range_over_d * d, rest_gap_fraction * rest_gap_m));
+double MembraneWallRule::range_m(double d, const Funnel& funnel, const Vec3List& cell_m) const {
+  double z_lo = 0, z_hi = 0;
+  for (const auto& p : cell_m) {
+    z_lo = std::min(z_lo, p.z());
+    z_hi = std::max(z_hi, p.z());
+  }
+  const double rest_gap = 0.5 * (funnel.thickness_m() - (z_hi - z_lo));
+  return std::max(min_range_over_d * d, std::min(range_over_d * d, rest_gap_fraction * rest_gap));
 }
 
 double MembraneWallRule::stiffness_n_per_m(double ks_n_per_m, double dp_pa, double d, double range_m) const {

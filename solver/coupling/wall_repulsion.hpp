@@ -25,7 +25,8 @@ struct MembraneWallRule {
   double stiffness_over_ks = 10.0;
   double stiffness_over_load = 10.0;
 
-  double range_m(double d, double rest_gap_m) const;
+  // r_c for a cell at rest at cell_m (its z extent gives the gap to the z walls).
+  double range_m(double d, const Funnel& funnel, const Vec3List& cell_m) const;
   double stiffness_n_per_m(double ks_n_per_m, double dp_pa, double d, double range_m) const;
 };
 

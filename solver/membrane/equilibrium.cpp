@@ -15,8 +15,8 @@ struct Problem {
   mutable Vec3List x, f;
   mutable int evaluations = 0;
   mutable bool converged = false, nonfinite = false;
-  mutable double residual = 0.0, best_residual = 1e300;
-  mutable std::vector<double> solution, best;
+  mutable double residual = 0.0;
+  mutable std::vector<double> solution;
 
   double operator()(const std::vector<double>& y, std::vector<double>& grad) const {
     const size_t n = x.size();
@@ -33,10 +33,6 @@ struct Problem {
     if (!std::isfinite(e) || !std::isfinite(residual)) {
       nonfinite = true;
       throw nlopt::forced_stop();
-    }
-    if (residual < best_residual) {
-      best_residual = residual;
-      best = y;
     }
     if (residual < s.residual_tol_n) {
       converged = true;
@@ -63,7 +59,6 @@ Equilibrium solve_equilibrium(const PotentialAndForces& potential, const Vec3Lis
   std::vector<double> y(3 * n);
   for (size_t i = 0; i < n; ++i)
     for (int c = 0; c < 3; ++c) y[3 * i + c] = x0[i][c] / s.length_scale_m;
-  prob.best = y;
   // L-BFGS restarts from its current point when it stops on its own criteria (ftol, xtol)
   // before the residual test is met.
   while (!prob.converged && !prob.nonfinite && prob.evaluations < s.max_evaluations) {
@@ -84,13 +79,13 @@ Equilibrium solve_equilibrium(const PotentialAndForces& potential, const Vec3Lis
     if (prob.evaluations - before < 3 && !prob.converged) break;  // no progress possible
   }
   Equilibrium out;
-  const std::vector<double>& yb = prob.converged ? prob.solution : prob.best;
+  const std::vector<double>& yb = prob.converged ? prob.solution : y;
   out.x_m.resize(n);
   for (size_t i = 0; i < n; ++i) out.x_m[i] = s.length_scale_m * Vec3(yb[3 * i], yb[3 * i + 1], yb[3 * i + 2]);
   out.converged = prob.converged;
   out.nonfinite = prob.nonfinite;
   out.evaluations = prob.evaluations;
-  out.residual_n = prob.converged ? prob.residual : prob.best_residual;
+  out.residual_n = prob.residual;
   return out;
 }
 

@@ -1,7 +1,7 @@
 #pragma once
 // Mechanical equilibrium of a membrane under a conservative load: minimise Π(x) with NLopt's
-// L-BFGS until the largest residual force |−∇Π| on any vertex is below a tolerance. Shared by
-// the optical-tweezers stretch and the quasi-static push through the funnel.
+// L-BFGS until the largest residual force |−∇Π| on any vertex is below a tolerance (used by the
+// optical-tweezers stretch; the quasi-static push uses FIRE, its load not being conservative).
 #include <functional>
 
 #include "solver/common/types.hpp"
@@ -20,11 +20,11 @@ struct EquilibriumSettings {
 };
 
 struct Equilibrium {
-  Vec3List x_m;             // the equilibrium (or the last iterate when not converged)
+  Vec3List x_m;             // the equilibrium (or NLopt's best point when not converged)
   bool converged = false;
   bool nonfinite = false;   // Π or a force was NaN/Inf: x_m is the last finite iterate
   int evaluations = 0;
-  double residual_n = 0.0;  // largest vertex residual at x_m
+  double residual_n = 0.0;  // largest vertex residual at the last evaluation
 };
 
 Equilibrium solve_equilibrium(const PotentialAndForces& potential, const Vec3List& x0_m, const EquilibriumSettings& s);

@@ -40,13 +40,8 @@ QuasiStaticPush::QuasiStaticPush(const Scene& scene, const QuasiStaticOptions& o
       d_(scene.spacing_m()) {
   // The unloaded equilibrium, lying flat, centred in the chamber (as the coupled run starts).
   start_ = relaxed_shape_m(model_);
-  double z_lo = 0, z_hi = 0;
-  for (auto& p : start_) {
-    p += Vec3(funnel_.chamber_centre_x_m(), 0, 0);
-    z_lo = std::min(z_lo, p.z());
-    z_hi = std::max(z_hi, p.z());
-  }
-  wall_.range_m = o_.wall.range_m(d_, 0.5 * (funnel_.thickness_m() - (z_hi - z_lo)));
+  for (auto& p : start_) p += Vec3(funnel_.chamber_centre_x_m(), 0, 0);
+  wall_.range_m = o_.wall.range_m(d_, funnel_, start_);
   // Slide it downstream until the rim is within r_c of the taper's side walls (the fluid would
   // carry it there; without a seal there is no pressure difference to push it).
   auto clearance = [&](double shift) {
