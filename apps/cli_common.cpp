@@ -8,6 +8,11 @@
 
 namespace pcrit::cli {
 
+std::string& command_line() {
+  static std::string line;
+  return line;
+}
+
 namespace {
 std::string fmt(double v) {
   std::ostringstream o;

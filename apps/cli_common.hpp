@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "solver/critical/coupled_evaluator.hpp"
+#include "solver/critical/quasi_static_evaluator.hpp"
 #include "solver/run/cell_run.hpp"
 #include "solver/scene/scene.hpp"
 
@@ -22,6 +23,9 @@ struct Command {
 
 // Adds --config FILE and every scene key (--t-um, --gs-n-per-m, …) to `sub`, bound to *scene.
 void add_scene_options(CLI::App* sub, std::shared_ptr<Scene> scene);
+
+// The command line as given ("pcrit sub --opt …"), for provenance in the files a command writes.
+std::string& command_line();
 
 // Adds --json FILE.
 void add_json_option(CLI::App* sub, std::string& path);
@@ -38,14 +42,24 @@ void write_json(const std::string& path, const nlohmann::json& j);
 void add_run_options(CLI::App* sub, RunOptions& r);
 
 // Options of the ΔP_c search (critical, sweep).
+// --method picks the forward model behind the bisection: the coupled SPH–membrane run ("sph")
+// or the membrane-only quasi-static push ("quasi-static").
 struct CriticalCliOptions {
   CriticalOptions critical;
+  std::string method = "sph";
   CoupledEvaluatorOptions coupled;
+  QuasiStaticEvaluatorOptions quasi_static;
   double dp_guess_pa = 0;
   bool no_cache = false;
+  bool with_run_options = true;  // the coupled run's options (and its wall rule) are on the command line
 };
 void add_critical_options(CLI::App* sub, CriticalCliOptions& c);
 void finish_critical_options(CriticalCliOptions& c);  // after parsing; throws InputError
+EvaluatorFactory evaluator_factory(const CriticalCliOptions& c);
+
+// Options of the quasi-static push (its loading step, seal, and with `wall_rule` the membrane–wall
+// range, which otherwise comes from the run options), bound to `o`.
+void add_quasi_static_options(CLI::App* sub, QuasiStaticOptions& o, bool wall_rule = false);
 
 // Registered subcommands (one per apps/cmd_*.cpp).
 Command register_geometry(CLI::App& app);

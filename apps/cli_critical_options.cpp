@@ -6,6 +6,10 @@ namespace pcrit::cli {
 
 void add_critical_options(CLI::App* sub, CriticalCliOptions& c) {
   const std::string g = "Bisection";
+  sub->add_option("--method", c.method,
+                  "forward model: sph (coupled SPH–membrane run) or quasi-static (membrane alone, pushed by the "
+                  "pressure step across its seal; docs/model.md)")
+      ->check(CLI::IsMember({"sph", "quasi-static"}))->capture_default_str()->group(g);
   sub->add_option("--tol", c.critical.bisection.rel_tol, "relative width of the final bracket (hi − lo)/mid [1]")
       ->check(CLI::Range(1e-4, 0.5))->capture_default_str()->group(g);
   sub->add_option("--dp-guess-pa", c.dp_guess_pa, "first pressure tried [Pa] (default: 3.56 G_s/R0, DESIGN §3)")
@@ -23,12 +27,39 @@ void add_critical_options(CLI::App* sub, CriticalCliOptions& c) {
   sub->add_flag("--no-cache", c.no_cache, "run every evaluation again (results are still stored)")->group(g);
 }
 
+void add_quasi_static_options(CLI::App* sub, QuasiStaticOptions& o, bool wall_rule) {
+  const std::string g = "Quasi-static push";
+  sub->add_option("--dp-step-pa", o.dp_step_pa, "loading increment of ΔP from the equilibrium below [Pa]")
+      ->check(CLI::Range(0.01, 20.0))->capture_default_str()->group(g);
+  sub->add_option("--seal-margin-over-d", o.seal_margin_over_d,
+                  "a side gap below r_c + this · d counts as sealed (no leak) [d]")
+      ->check(CLI::Range(0.0, 2.0))->capture_default_str()->group(g);
+  if (wall_rule) {
+    sub->add_option("--wall-range-over-d", o.wall.range_over_d, "membrane–wall repulsion range [d] (paper: 1)")
+        ->check(CLI::Range(0.05, 2.0))->capture_default_str()->group(g);
+    sub->add_option_function<double>(
+           "--wall-range-max-um", [&o](double v) { o.wall.max_range_m = v * 1e-6; },
+           "largest membrane–wall repulsion range [µm], whatever d (default 0.3)")
+        ->check(CLI::Range(0.01, 2.0))->group(g);
+  }
+  sub->add_option("--fire-steps", o.max_evaluations, "FIRE steps per ΔP before it is undecided (still creeping)")
+      ->check(CLI::Range(1000, 10000000))->capture_default_str()->group(g);
+}
+
+EvaluatorFactory evaluator_factory(const CriticalCliOptions& c) {
+  return c.method == "quasi-static" ? quasi_static_evaluator_factory(c.quasi_static)
+                                    : coupled_evaluator_factory(c.coupled);
+}
+
 void finish_critical_options(CriticalCliOptions& c) {
   if (c.dp_guess_pa > 0) {
     c.critical.initial_from_scaling = false;
     c.critical.bisection.initial_dp_pa = c.dp_guess_pa;
   }
   c.critical.use_cache = !c.no_cache;
+  // One membrane–wall rule for both forward models: where the run options are on the command
+  // line (critical, sweep), the push takes theirs.
+  if (c.with_run_options) c.quasi_static.push.wall = c.coupled.run.coupling.wall;
   if (c.critical.bisection.min_dp_pa >= c.critical.bisection.max_dp_pa)
     throw InputError("--dp-min-pa must be below --dp-max-pa: allowed range (0, --dp-max-pa)");
 }

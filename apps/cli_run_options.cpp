@@ -22,6 +22,10 @@ void add_run_options(CLI::App* sub, RunOptions& r) {
       ->check(CLI::Range(0.01, 0.95))->capture_default_str()->group(g);
   sub->add_option("--wall-range-over-d", r.coupling.wall.range_over_d, "membrane–wall repulsion range [d] (paper: 1)")
       ->check(CLI::Range(0.05, 3.0))->capture_default_str()->group(g);
+  sub->add_option_function<double>(
+         "--wall-range-max-um", [&r](double v) { r.coupling.wall.max_range_m = v * 1e-6; },
+         "largest membrane–wall repulsion range [µm], whatever d (default 0.3)")
+      ->check(CLI::Range(0.01, 2.0))->group(g);
   sub->add_option("--membrane-wall-contact", r.coupling.membrane_wall_contact,
                   "sph: membrane particles also feel the wall particles' SPH forces (stay ≈ d/2 off the wall); "
                   "repulsion: only the membrane–wall repulsion holds them off")

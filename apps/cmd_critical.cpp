@@ -20,12 +20,13 @@ Command register_critical(CLI::App& app) {
   add_scene_options(sub, scene);
   add_run_options(sub, opts->coupled.run);
   add_critical_options(sub, *opts);
+  add_quasi_static_options(sub, opts->quasi_static.push);
   add_json_option(sub, *json_path);
   return {sub, [=]() {
             validate_scene(*scene);
             finish_critical_options(*opts);
             const auto t0 = std::chrono::steady_clock::now();
-            const EvaluatorFactory factory = coupled_evaluator_factory(opts->coupled);
+            const EvaluatorFactory factory = evaluator_factory(*opts);
             const CriticalResult r =
                 critical_pressure(*scene, opts->critical, factory, [](const Evaluation& e, const CriticalResult& s) {
                   std::fprintf(stderr, "  ΔP = %.4f Pa: %s%s (t_sim %.4f s, wall %.1f s); bracket [%.4f, %.4f] Pa\n",

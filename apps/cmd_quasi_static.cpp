@@ -9,6 +9,7 @@
 #include "solver/io/vtk_writer.hpp"
 #include "solver/quasistatic/quasi_static_push.hpp"
 #include "solver/scene/scene_fields.hpp"
+#include "solver/scene/scene_json.hpp"
 
 namespace pcrit::cli {
 
@@ -37,67 +38,63 @@ Command register_quasi_static(CLI::App& app) {
   auto* sub = app.add_subcommand(
       "quasi-static",
       "ΔP_c of the membrane alone (no fluid): the cell is pushed by a pressure step ΔP across its seal with the "
-      "side walls and brought to equilibrium at each ΔP (FIRE), ΔP raised in steps from the previous "
-      "equilibrium, then bisected. A reference for the SPH model (docs/model.md, Quasi-static push).");
+      "side walls and brought to equilibrium (FIRE) at each ΔP, raised in steps from the equilibrium below; ΔP_c "
+      "by the same bisection as `critical`. `critical --method quasi-static` gives the same number; this command "
+      "adds every relaxed state (front, rear, seal, energies) and the highest blocked shape "
+      "(docs/model.md, Quasi-static push).");
   auto scene = std::make_shared<Scene>();
   auto json_path = std::make_shared<std::string>();
   auto vtk_path = std::make_shared<std::string>();
-  auto o = std::make_shared<QuasiStaticOptions>();
+  auto opts = std::make_shared<CriticalCliOptions>();
+  opts->method = "quasi-static";
+  opts->with_run_options = false;
   add_scene_options(sub, scene);
   add_json_option(sub, *json_path);
-  sub->add_option("--dp-step-pa", o->dp_step_pa, "loading increment of ΔP [Pa]")
-      ->check(CLI::Range(0.01, 20.0))
-      ->capture_default_str();
-  sub->add_option("--dp-max-pa", o->dp_max_pa, "largest ΔP tried [Pa]")->check(CLI::Range(0.1, 1000.0))->capture_default_str();
-  sub->add_option("--tol", o->rel_tol, "bisection stops when (hi − lo)/hi is below this [1]")
-      ->check(CLI::Range(1e-4, 0.5))
-      ->capture_default_str();
-  sub->add_option("--seal-margin-over-d", o->seal_margin_over_d,
-                  "a side gap below r_c + this · d counts as sealed (no leak) [d]")
-      ->check(CLI::Range(0.0, 2.0))
-      ->capture_default_str();
-  sub->add_option("--wall-range-over-d", o->wall.range_over_d, "membrane–wall repulsion range [d] (paper: 1)")
-      ->check(CLI::Range(0.05, 2.0))
-      ->capture_default_str();
+  add_critical_options(sub, *opts);
+  add_quasi_static_options(sub, opts->quasi_static.push, true);
   sub->add_option("--vtk", *vtk_path, "write the highest blocked equilibrium to this .vtp file");
-  return {sub, [scene, json_path, vtk_path, o]() {
+  return {sub, [scene, json_path, vtk_path, opts]() {
             validate_scene(*scene);
-            if (o->dp_step_pa > o->dp_max_pa) throw InputError("--dp-step-pa must not exceed --dp-max-pa");
+            finish_critical_options(*opts);
+            if (opts->method != "quasi-static") throw InputError("--method: quasi-static is the only model here");
             const auto t0 = std::chrono::steady_clock::now();
-            const QuasiStaticPush push(*scene, *o);
+            const QuasiStaticPush push(*scene, opts->quasi_static.push);
             std::fprintf(stderr, "quasi-static: %zu vertices, r_c = %.3f µm\n", push.membrane().vertex_count(),
                          push.wall_range_m() / kUm);
-            const QuasiStaticCritical r = push.critical([](const QuasiStaticState& s) {
+            auto states = std::make_shared<std::vector<QuasiStaticState>>();
+            CriticalCliOptions o = *opts;
+            o.quasi_static.on_state = [states](const QuasiStaticState& s) {
               std::printf("ΔP = %7.3f Pa  %-9s front %.2f µm  rear %.2f µm  seal %.2f µm  upstream %.3f  strain %.2f  "
                           "(%d steps%s)\n",
                           s.dp_pa, to_string(s.outcome), s.front_x_m / kUm, s.rear_x_m / kUm, s.seal_x_m / kUm,
                           s.upstream_volume_fraction, s.max_strain, s.evaluations, s.stalled ? ", stalled" : "");
               std::fflush(stdout);
-            });
-            nlohmann::json path = nlohmann::json::array();
-            for (const auto& s : r.path) path.push_back(state_json(s));
-            const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-            if (r.dp_c_pa)
-              std::printf("ΔP_c = %.3f Pa (bracket [%.3f, %.3f] Pa), %.1f s\n", *r.dp_c_pa, r.bracket_lo_pa,
-                          r.bracket_hi_pa, wall_s);
-            else
-              std::printf("no passage up to %.1f Pa (%.1f s)\n", o->dp_max_pa, wall_s);
-            nlohmann::json j = {
-                {"dp_c_pa", r.dp_c_pa ? nlohmann::json(*r.dp_c_pa) : nlohmann::json(nullptr)},
-                {"bracket_pa", {r.bracket_lo_pa, r.bracket_hi_pa}},
-                {"evaluations", path},
-                {"wall_s", wall_s},
-                {"gs_n_per_m", scene->membrane.gs_n_per_m},
-                {"kappa_j", scene->membrane.kappa_j},
-                {"t_um", scene->geometry.t_m / kUm},
-                {"w_um", scene->geometry.w_m / kUm},
-                {"d_over_r0", scene->d_over_r0},
-                {"seal_margin_over_d", o->seal_margin_over_d},
+              states->push_back(s);
             };
+            const EvaluatorFactory factory = evaluator_factory(o);
+            const CriticalResult r = critical_pressure(*scene, o.critical, factory);
+            const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+            if (r.converged)
+              std::printf("ΔP_c = %.3f Pa (bracket [%.3f, %.3f] Pa), %.1f s\n", r.dp_c_pa, r.lo_pa, r.hi_pa, wall_s);
+            else
+              std::printf("ΔP_c not converged (%s): bracket [%.3f, %.3f] Pa, %.1f s\n", r.status.c_str(), r.lo_pa,
+                          r.hi_pa, wall_s);
+            nlohmann::json path = nlohmann::json::array();
+            const QuasiStaticState* highest_blocked = nullptr;
+            for (const auto& s : *states) {
+              path.push_back(state_json(s));
+              if (s.outcome == QuasiStaticOutcome::Blocked && (!highest_blocked || s.dp_pa > highest_blocked->dp_pa))
+                highest_blocked = &s;
+            }
+            nlohmann::json j = to_json(r);
+            j["states"] = path;
+            j["wall_s"] = wall_s;
+            j["scene"] = scene_to_json(*scene);
+            j["run_options"] = factory.run_options;
             write_json(*json_path, j);
-            if (!vtk_path->empty() && r.highest_blocked) {
+            if (!vtk_path->empty() && highest_blocked) {
               VtpData v;
-              v.points_m = r.highest_blocked->x_m;
+              v.points_m = highest_blocked->x_m;
               v.triangles = push.membrane().mesh().triangles;
               write_vtp(*vtk_path, v);
             }

@@ -1,12 +1,51 @@
 // pcrit sweep: ΔP_c over a grid of scenes, stored in SQLite and resumable.
 #include <chrono>
 #include <cstdio>
+#include <ctime>
 
 #include "apps/cli_common.hpp"
+#include "calibration/surrogate_table.hpp"
+#include "pcrit_version.hpp"
 #include "solver/common/errors.hpp"
 #include "solver/scene/scene_fields.hpp"
 
 namespace pcrit::cli {
+
+namespace {
+// The sweep as a surrogate table (calibration/surrogate_table.hpp), with its provenance.
+void write_table(const std::string& path, const Scene& base, const CriticalCliOptions& opts,
+                 const std::vector<SweepPointResult>& results, const std::string& command) {
+  std::vector<calib::CriticalPressureSample> samples;
+  for (const auto& r : results) {
+    if (!r.converged)
+      throw NumericalError("sweep_not_converged", r.evaluations,
+                           "--surrogate-table: a point ended with status '" + r.status + "' (bracket [" +
+                               std::to_string(r.lo_pa) + ", " + std::to_string(r.hi_pa) + "] Pa); no table written");
+    const Scene& s = r.point.scene;
+    samples.push_back({s.geometry.t_m, s.geometry.w_m, s.membrane.gs_n_per_m, s.membrane.kappa_j, r.dp_c_pa});
+  }
+  char date[32];
+  const std::time_t now = std::time(nullptr);
+  std::strftime(date, sizeof date, "%Y-%m-%d", std::gmtime(&now));
+  const std::string model = opts.method == "quasi-static" ? "quasi-static membrane push (pcrit sweep --method quasi-static)"
+                                                          : "coupled SPH-membrane runs (pcrit sweep --method sph)";
+  double spread = 0;
+  const calib::SurrogateTable t = calib::make_surrogate_table(
+      samples, base.membrane.shape.r0_m,
+      {{"source", model},
+       {"resolution", "d/R0 = " + std::to_string(base.d_over_r0).substr(0, 5) + ", bisection tol " +
+                          std::to_string(opts.critical.bisection.rel_tol).substr(0, 5)},
+       {"code_version", kCodeVersion},
+       {"date", date},
+       {"command", command},
+       {"r0_um", std::to_string(base.membrane.shape.r0_m * 1e6).substr(0, 5)}},
+      &spread);
+  calib::write_surrogate_table(path, t);
+  std::fprintf(stderr, "surrogate table %s: %zu × %zu × %zu nodes (T/R0 × w/R0 × κ̂)%s\n", path.c_str(),
+               t.t_hat.size(), t.w_hat.size(), t.kappa_hat.size(),
+               spread > 0 ? (", largest spread at a shared node " + std::to_string(spread)).c_str() : "");
+}
+}  // namespace
 
 Command register_sweep(CLI::App& app) {
   auto* sub = app.add_subcommand(
@@ -19,19 +58,25 @@ Command register_sweep(CLI::App& app) {
   auto json_path = std::make_shared<std::string>();
   auto grid = std::make_shared<std::string>();
   auto csv_path = std::make_shared<std::string>();
+  auto table_path = std::make_shared<std::string>();
+
   add_scene_options(sub, scene);
   add_run_options(sub, opts->coupled.run);
   add_critical_options(sub, *opts);
+  add_quasi_static_options(sub, opts->quasi_static.push);
   add_json_option(sub, *json_path);
   sub->add_option("--grid", *grid, "grid over scene keys (see above)")->required();
   sub->add_option("--csv", *csv_path, "also write the points as CSV");
+  sub->add_option("--surrogate-table", *table_path,
+                  "also write the points as a surrogate table F = ΔP_c R0/G_s over (T/R0, w/R0, κ̂) for "
+                  "`--model surrogate` (the grid must cover a full T × w × κ̂ grid, every point converged)");
   return {sub, [=]() {
             validate_scene(*scene);
             finish_critical_options(*opts);
             if (opts->critical.db_path.empty()) throw InputError("--db FILE is required for a sweep");
             const auto points = expand_grid(*scene, parse_grid(*grid));
             const auto t0 = std::chrono::steady_clock::now();
-            const EvaluatorFactory factory = coupled_evaluator_factory(opts->coupled);
+            const EvaluatorFactory factory = evaluator_factory(*opts);
             nlohmann::json out = nlohmann::json::array();
             const auto results = run_sweep(points, opts->critical, factory, [&](const SweepPointResult& r, int i,
                                                                                   int n) {
@@ -66,6 +111,7 @@ Command register_sweep(CLI::App& app) {
               }
             }
             if (csv) std::fclose(csv);
+            if (!table_path->empty()) write_table(*table_path, *scene, *opts, results, command_line());
             const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
             write_json(*json_path, {{"points", out}, {"wall_s", wall}, {"run_options", factory.run_options}});
             std::printf("%zu points, %.1f s\n", results.size(), wall);

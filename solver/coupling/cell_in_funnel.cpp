@@ -99,7 +99,7 @@ std::unique_ptr<CellInFunnel> build_cell_in_funnel(const Scene& scene, const Cou
   sys->walls = seeded.wall.size();
 
   // Wall repulsion (see CouplingOptions).
-  sys->wall.range_m = o.wall.range_m(d, funnel, sys->x_m);
+  sys->wall.range_m = o.wall.range_m(d);
   sys->fluid_wall.range_m = o.fluid_wall_range_over_d * d;
   sys->barrier.range_m = o.barrier_range_over_d * d;
 

@@ -1,17 +1,12 @@
 #include "solver/coupling/wall_repulsion.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace pcrit {
 
-double MembraneWallRule::range_m(double d, const Funnel& funnel, const Vec3List& cell_m) const {
-  double z_lo = 0, z_hi = 0;
-  for (const auto& p : cell_m) {
-    z_lo = std::min(z_lo, p.z());
-    z_hi = std::max(z_hi, p.z());
-  }
-  const double rest_gap = 0.5 * (funnel.thickness_m() - (z_hi - z_lo));
-  return std::max(min_range_over_d * d, std::min(range_over_d * d, rest_gap_fraction * rest_gap));
+double MembraneWallRule::range_m(double d) const {
+  return std::max(min_range_over_d * d, std::min(range_over_d * d, max_range_m));
 }
 
 double MembraneWallRule::stiffness_n_per_m(double ks_n_per_m, double dp_pa, double d, double range_m) const {
@@ -19,12 +14,27 @@ double MembraneWallRule::stiffness_n_per_m(double ks_n_per_m, double dp_pa, doub
 }
 
 Vec3 wall_repulsion_force(const Funnel& funnel, const WallRepulsionParams& w, const Vec3& p, double* energy) {
-  const double s = -funnel.sdf(p);
-  if (s >= w.range_m) return Vec3::Zero();
-  const double overlap = w.range_m - s;
-  if (energy) *energy += 0.5 * w.stiffness_n_per_m * overlap * overlap;
-  // −∇E = k (r_c − s) ∇s = −k (r_c − s) ∇sdf: away from the wall.
-  return -w.stiffness_n_per_m * overlap * funnel.normal(p);
+  // Side walls (the 2D outline) and z walls (the slab) repel separately, as the wall particles
+  // of each would: in a corner both push. E = ½ k (r_c − s_side)²₊ + ½ k (r_c − s_z)²₊ is C¹, and
+  // the force is its exact gradient (a single min-distance would jump across the corner's
+  // bisector and make a vertex there chatter).
+  Vec3 f = Vec3::Zero();
+  double gx = 0, gy = 0;
+  const double s_side = -funnel.side_sdf_m(p.x(), p.y(), &gx, &gy);
+  if (s_side < w.range_m) {
+    const double overlap = w.range_m - s_side;
+    if (energy) *energy += 0.5 * w.stiffness_n_per_m * overlap * overlap;
+    // −∇E = k (r_c − s) ∇s = −k (r_c − s) ∇sdf: away from the wall.
+    f.x() -= w.stiffness_n_per_m * overlap * gx;
+    f.y() -= w.stiffness_n_per_m * overlap * gy;
+  }
+  const double s_z = 0.5 * funnel.thickness_m() - std::abs(p.z());
+  if (s_z < w.range_m) {
+    const double overlap = w.range_m - s_z;
+    if (energy) *energy += 0.5 * w.stiffness_n_per_m * overlap * overlap;
+    f.z() -= w.stiffness_n_per_m * overlap * (p.z() < 0 ? -1.0 : 1.0);
+  }
+  return f;
 }
 
 double WallRepulsion::operator()(const Vec3List& x, Vec3List& f) const {

@@ -1,7 +1,8 @@
 #pragma once
 // Membrane–wall repulsion (paper: a short-range repulsion when a membrane particle is closer
-// than a threshold to the wall; no friction). Potential E = ½ k_w (r_c − s)² for s < r_c,
-// s = −sdf the distance from the vertex to the wall, force along the wall normal only.
+// than a threshold to the wall; no friction). Potential E = ½ k_w (r_c − s)² for s < r_c, summed
+// over the side walls (s = distance to the funnel's outline) and the z walls (s = T/2 − |z|),
+// force along each wall's normal only.
 #include "solver/common/types.hpp"
 #include "solver/geometry/funnel.hpp"
 
@@ -14,19 +15,20 @@ struct WallRepulsionParams {
 
 // How range and stiffness follow the scene: shared by the coupled run and the quasi-static push.
 struct MembraneWallRule {
-  // r_c: the paper's d, but never more than `rest_gap_fraction` of the gap the undeformed cell
-  // leaves to the z walls, so the cell is not squeezed at rest (at T = 3 µm that gap is
-  // 0.22 µm < d); never less than `min_range_over_d`·d.
+  // r_c: the paper's d, but never more than max_range_m, one physical film thickness for every
+  // scene. The repulsion narrows the channel by ≈ 2 r_c in T and in w; a range that followed
+  // the scene (e.g. the gap the resting cell leaves to the z walls) would narrow thick channels
+  // more than thin ones and turn ΔP_c's trend with T around. 0.3 µm: the resting cell (2.30 µm
+  // thick) feels no wall at the paper's T = 3 µm; in thinner channels it starts squeezed.
   double range_over_d = 1.0;
-  double rest_gap_fraction = 0.9;
+  double max_range_m = 0.3e-6;
   double min_range_over_d = 0.1;
   // k_w = max(stiffness_over_ks · k_s, stiffness_over_load · ΔP d² / r_c): stiff enough to hold
   // the pressure load on a vertex at a fraction of r_c; scales with G_s and ΔP together.
   double stiffness_over_ks = 10.0;
   double stiffness_over_load = 10.0;
 
-  // r_c for a cell at rest at cell_m (its z extent gives the gap to the z walls).
-  double range_m(double d, const Funnel& funnel, const Vec3List& cell_m) const;
+  double range_m(double d) const;
   double stiffness_n_per_m(double ks_n_per_m, double dp_pa, double d, double range_m) const;
 };
 

@@ -31,14 +31,22 @@ class Funnel {
   // Half of the channel width at x (any x; wrapped).
   double half_width_m(double x) const;
   // Signed distance to the wall: < 0 in the fluid, > 0 in the solid. Exact (Euclidean).
-  double sdf(const Vec3& p) const;
-  // Unit gradient of the sdf (points into the solid), by central differences of the exact sdf.
+  // With `grad`, also its gradient (unit length except on the medial axis and the slab's
+  // edges, where it is that of the nearest piece).
+  double sdf(const Vec3& p, Vec3* grad = nullptr) const;
+  // Unit gradient of the sdf (points into the solid).
   Vec3 normal(const Vec3& p) const;
+  // Signed distance to the side walls in the (x, y) plane (< 0 in the fluid), and its gradient
+  // if asked (the unit vector from the nearest wall point).
+  double side_sdf_m(double x, double y, double* gx = nullptr, double* gy = nullptr) const {
+    return sdf_2d(x, y, gx, gy);
+  }
   // Fluid volume of one unit: T · (a W + l2 (w + l2 tanθ)), a = l1 + l3.
   double fluid_volume_m3() const;
 
  private:
-  double sdf_2d(double x, double y) const;  // distance to the side walls in the (x, y) plane
+  // Signed distance to the side walls in the (x, y) plane, and its gradient if asked.
+  double sdf_2d(double x, double y, double* gx = nullptr, double* gy = nullptr) const;
 
   GeometryParams p_;
   double length_, chamber_width_, taper_start_width_, taper_start_x_, tan_angle_;

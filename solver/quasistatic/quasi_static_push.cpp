@@ -41,7 +41,7 @@ QuasiStaticPush::QuasiStaticPush(const Scene& scene, const QuasiStaticOptions& o
   // The unloaded equilibrium, lying flat, centred in the chamber (as the coupled run starts).
   start_ = relaxed_shape_m(model_);
   for (auto& p : start_) p += Vec3(funnel_.chamber_centre_x_m(), 0, 0);
-  wall_.range_m = o_.wall.range_m(d_, funnel_, start_);
+  wall_.range_m = o_.wall.range_m(d_);
   // Slide it downstream until the rim is within r_c of the taper's side walls (the fluid would
   // carry it there; without a seal there is no pressure difference to push it).
   auto clearance = [&](double shift) {
@@ -87,7 +87,7 @@ std::optional<double> QuasiStaticPush::seal_x_m(const Vec3List& x) const {
   return std::min(plus, minus);
 }
 
-QuasiStaticState QuasiStaticPush::solve(double dp_pa, const Vec3List& x0) const {
+QuasiStaticState QuasiStaticPush::solve(double dp_pa, const Vec3List& x0, double budget_factor) const {
   const MembraneMesh& mesh = model_.mesh();
   const size_t n = x0.size();
   WallRepulsionParams wall = wall_;
@@ -103,13 +103,15 @@ QuasiStaticState QuasiStaticPush::solve(double dp_pa, const Vec3List& x0) const 
   s.outcome = QuasiStaticOutcome::Undecided;
   Vec3List f(n), grad, v(n, Vec3::Zero());
   std::optional<double> seal;
+  double loaded_volume = 0.0;  // V_up(x_s): the volume the pressure step acts on
   // Forces with the seal read from the current shape: the pressure load −ΔP ∇V_up(x_s).
   auto forces = [&](const Vec3List& x) {
     model_.forces(x, f);
     repulsion(x, f);
     seal = seal_x_m(x);
+    loaded_volume = 0.0;
     if (seal) {
-      upstream_volume_m3(mesh, x, *seal, width, &grad);
+      loaded_volume = upstream_volume_m3(mesh, x, *seal, width, &grad);
       for (size_t k = 0; k < n; ++k) f[k] -= dp_pa * grad[k];
     }
     double r = 0.0;
@@ -136,7 +138,8 @@ QuasiStaticState QuasiStaticPush::solve(double dp_pa, const Vec3List& x0) const 
     return c / static_cast<double>(n);
   };
   const int window_chunk = std::max(1, o_.stall_window / 2);
-  for (s.evaluations = 1; s.evaluations <= o_.max_evaluations; ++s.evaluations) {
+  const long budget = static_cast<long>(budget_factor * o_.max_evaluations);
+  for (s.evaluations = 1; s.evaluations <= budget; ++s.evaluations) {
     if ((s.evaluations & 1023) == 0) throw_if_interrupted();
     if (s.evaluations % window_chunk == 0) {
       centroid_history.push_back(centroid_x());
@@ -147,7 +150,11 @@ QuasiStaticState QuasiStaticPush::solve(double dp_pa, const Vec3List& x0) const 
         break;
       }
     }
-    if (min_x(s.x_m) > tip) {
+    // Passed: the whole cell downstream of the tip, or its front past the tip and (nearly) all of
+    // it past its seal, so that it no longer plugs the pore: the pressure step then has nothing
+    // to act on here, and the flow it stopped holding back carries the cell on.
+    if (min_x(s.x_m) > tip ||
+        (max_x(s.x_m) > tip && loaded_volume < o_.unplugged_volume_fraction * model_.rest_volume_m3())) {
       s.outcome = QuasiStaticOutcome::Passed;
       break;
     }
@@ -199,40 +206,6 @@ QuasiStaticState QuasiStaticPush::solve(double dp_pa, const Vec3List& x0) const 
   s.area_change = model_.area_m2(s.x_m) / model_.rest_area_m2() - 1.0;
   s.volume_change = model_.volume_m3(s.x_m) / model_.rest_volume_m3() - 1.0;
   return s;
-}
-
-QuasiStaticCritical QuasiStaticPush::critical(const std::function<void(const QuasiStaticState&)>& on_state) const {
-  QuasiStaticCritical out;
-  Vec3List x = start_;
-  double dp = 0.0;
-  while (true) {
-    dp += o_.dp_step_pa;
-    if (dp > o_.dp_max_pa + 1e-12) return out;  // no passage up to dp_max
-    QuasiStaticState s = solve(dp, x);
-    if (on_state) on_state(s);
-    out.path.push_back(s);
-    if (s.outcome != QuasiStaticOutcome::Blocked) break;
-    x = s.x_m;
-    out.highest_blocked = s;
-  }
-  // Bracket [highest blocked, first not blocked]; bisect from the highest blocked state.
-  double lo = out.highest_blocked ? out.highest_blocked->dp_pa : 0.0, hi = dp;
-  while ((hi - lo) / hi > o_.rel_tol) {
-    const double mid = 0.5 * (lo + hi);
-    QuasiStaticState s = solve(mid, out.highest_blocked ? out.highest_blocked->x_m : start_);
-    if (on_state) on_state(s);
-    out.path.push_back(s);
-    if (s.outcome == QuasiStaticOutcome::Blocked) {
-      lo = mid;
-      out.highest_blocked = s;
-    } else {
-      hi = mid;
-    }
-  }
-  out.bracket_lo_pa = lo;
-  out.bracket_hi_pa = hi;
-  out.dp_c_pa = 0.5 * (lo + hi);
-  return out;
 }
 
 }  // namespace pcrit

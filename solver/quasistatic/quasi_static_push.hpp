@@ -10,9 +10,10 @@
 // from the shape at every step, so the load −ΔP ∇V_up(x_s) (upstream_volume.hpp) follows the
 // cell and is not conservative. At a given ΔP the membrane (E_m + wall repulsion + load) is
 // relaxed with FIRE until the largest vertex force is below the tolerance or the cell stops
-// moving (blocked) or the whole cell is downstream of the tip (passed). ΔP is raised in
-// steps from the previous equilibrium (quasi-static loading); the first passing step brackets
-// ΔP_c, which is then bisected from the highest blocked state.
+// moving (blocked) or the whole cell is downstream of the tip, or past the tip and no longer
+// plugging it (passed). ΔP is raised in steps from the previous equilibrium (quasi-static
+// loading, solver/critical/quasi_static_evaluator.hpp) and ΔP_c found by the same bracketed
+// bisection as for the coupled run.
 #include <functional>
 #include <optional>
 #include <vector>
@@ -30,12 +31,12 @@ struct QuasiStaticOptions {
   double seal_margin_over_d = 0.25;     // side gap counted as sealed: r_c + margin
   double step_width_over_d = 0.25;      // smoothing of the pressure step (upstream_volume.hpp)
   double residual_over_gs_d = 1e-3;     // equilibrium: largest vertex residual < this · G_s d
+  double unplugged_volume_fraction = 0.01;  // passed also when the front is past the tip and
+                                            //   less than this part of V lies upstream of the seal
   int max_evaluations = 300000;         // FIRE steps per ΔP; more: "undecided" (still creeping)
   int stall_window = 50000;             // blocked also when the centroid moves less than
   double stall_over_d = 0.01;           //   stall_over_d · d over stall_window FIRE steps
-  double dp_step_pa = 0.5;              // loading increment of the continuation
-  double dp_max_pa = 60.0;              // give up (no passage) above this
-  double rel_tol = 0.02;                // bisection: stop when (hi − lo) / hi < rel_tol
+  double dp_step_pa = 0.5;              // loading increment (quasi_static_evaluator.hpp)
 };
 
 enum class QuasiStaticOutcome { Blocked, Passed, Undecided };
@@ -56,24 +57,15 @@ struct QuasiStaticState {
   bool stalled = false;          // blocked by the stagnation test, not the residual test
 };
 
-struct QuasiStaticCritical {
-  std::optional<double> dp_c_pa;        // none: no passage up to dp_max
-  double bracket_lo_pa = 0.0, bracket_hi_pa = 0.0;
-  std::vector<QuasiStaticState> path;   // every ΔP evaluated, in order
-  std::optional<QuasiStaticState> highest_blocked;
-};
-
 class QuasiStaticPush {
  public:
   QuasiStaticPush(const Scene& scene, const QuasiStaticOptions& options);
 
   // The relaxed cell moved along x until its rim touches the taper's side walls.
   const Vec3List& start_m() const { return start_; }
-  // Equilibrium at ΔP from x0 (quasi-static: x0 should be the equilibrium of a lower ΔP).
-  QuasiStaticState solve(double dp_pa, const Vec3List& x0_m) const;
-  // Continuation from 0 in dp_step increments, then bisection to rel_tol; on_state (if set)
-  // sees each ΔP's result as it is found (progress).
-  QuasiStaticCritical critical(const std::function<void(const QuasiStaticState&)>& on_state = {}) const;
+  // Equilibrium at ΔP from x0 (quasi-static: x0 should be the equilibrium of a lower ΔP);
+  // budget_factor scales the FIRE step budget (max_evaluations; undecided beyond it).
+  QuasiStaticState solve(double dp_pa, const Vec3List& x0_m, double budget_factor = 1.0) const;
 
   // Seal x_s of a shape (none if the membrane does not touch both side walls).
   std::optional<double> seal_x_m(const Vec3List& x) const;

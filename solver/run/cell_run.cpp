@@ -33,7 +33,7 @@ nlohmann::json RunOptions::to_json() const {
            {{"clearance_over_d", coupling.clearance_over_d},
             {"wall_range_over_d", coupling.wall.range_over_d},
             {"membrane_wall_contact", to_string(coupling.membrane_wall_contact)},
-            {"rest_gap_fraction", coupling.wall.rest_gap_fraction},
+            {"max_range_m", coupling.wall.max_range_m},
             {"min_range_over_d", coupling.wall.min_range_over_d},
             {"wall_stiffness_over_ks", coupling.wall.stiffness_over_ks},
             {"wall_stiffness_over_load", coupling.wall.stiffness_over_load},

@@ -164,15 +164,23 @@ TEST(MembraneBarrier, PushesFluidBackToItsOwnSideAndConservesMomentum) {
 TEST(WallRepulsion, ForceIsMinusTheEnergyGradient) {
   const Funnel funnel{GeometryParams{}};
   const WallRepulsion wall(funnel, {0.3e-6, 1e-4});
-  Vec3List x = {Vec3(6e-6, 0.5e-6, 1.35e-6), Vec3(18e-6, 2.5e-6, 0.1e-6), Vec3(6e-6, 0, 0)};
-  Vec3List f(3, Vec3::Zero());
-  wall(x, f);
+  // Near the top wall; near the taper wall; far from all; in the corner of the taper wall and
+  // the bottom wall, 0.1 µm from each (both push: the sum of the two walls' repulsions).
+  const double hw = funnel.half_width_m(18e-6), c14 = std::cos(14 * M_PI / 180), s14 = std::sin(14 * M_PI / 180);
+  const Vec3 corner = Vec3(18e-6, hw, -1.5e-6) - 0.1e-6 * Vec3(s14, c14, 0) + Vec3(0, 0, 0.1e-6);
+  Vec3List x = {Vec3(6e-6, 0.5e-6, 1.35e-6), Vec3(18e-6, 2.5e-6, 0.1e-6), Vec3(6e-6, 0, 0), corner};
+  Vec3List f(4, Vec3::Zero());
+  const double e = wall(x, f);
   EXPECT_EQ(f[2], Vec3::Zero());  // far from every wall
   EXPECT_LT(f[0].z(), 0.0);       // pushed down, away from the top wall
-  for (std::size_t k = 0; k < 2; ++k)
+  EXPECT_NEAR(f[3].z(), 1e-4 * 0.2e-6, 1e-16);                   // up, from the bottom wall
+  EXPECT_NEAR(f[3].dot(Vec3(s14, c14, 0)), -1e-4 * 0.2e-6, 1e-16);  // inwards, from the taper wall
+  const double o1 = 0.3e-6 - (hw - 2.5e-6) * c14;  // point 1's overlap with the taper wall
+  EXPECT_NEAR(e, 0.5 * 1e-4 * (0.15e-6 * 0.15e-6 + o1 * o1 + 2 * 0.2e-6 * 0.2e-6), 1e-30);
+  for (std::size_t k = 0; k < 4; ++k)
     for (int a = 0; a < 3; ++a) {
       const double h = 1e-10;
-      Vec3List xp = x, xm = x, g(3, Vec3::Zero());
+      Vec3List xp = x, xm = x, g(4, Vec3::Zero());
       xp[k][a] += h;
       xm[k][a] -= h;
       const double dE = (wall(xp, g) - wall(xm, g)) / (2 * h);

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 
 #include "solver/geometry/funnel.hpp"
 #include "solver/geometry/seeding.hpp"
@@ -58,6 +59,39 @@ TEST(FunnelGeometry, SdfInTheTaperAt14Degrees) {
   EXPECT_NEAR(f.sdf(on_wall + 0.1 * um * n), 0.1 * um, 1e-12);
   EXPECT_NEAR(f.sdf(on_wall - 0.1 * um * n), -0.1 * um, 1e-12);
   EXPECT_NEAR(f.normal(on_wall - 0.1 * um * n).dot(n), 1.0, 1e-6);
+}
+
+TEST(FunnelGeometry, SdfGradientIsTheCentralDifferenceOfTheSdf) {
+  // The analytic gradient (closest wall point) against central differences of the exact sdf,
+  // at points of the fluid and the solid near the walls, skipping the medial axis and the
+  // slab's edges, where the sdf has a kink and no gradient.
+  const Funnel f(paper());
+  std::srand(7);
+  auto u = [] { return std::rand() / double(RAND_MAX); };
+  int checked = 0;
+  for (int k = 0; k < 4000 && checked < 500; ++k) {
+    const Vec3 p((-2 + 28 * u()) * um, (-7 + 14 * u()) * um, (-2 + 4 * u()) * um);
+    const double h = 1e-4 * um;
+    Vec3 fd;
+    for (int a = 0; a < 3; ++a) {
+      Vec3 e = Vec3::Zero();
+      e[a] = h;
+      fd[a] = (f.sdf(p + e) - f.sdf(p - e)) / (2 * h);
+    }
+    Vec3 fd2;  // the same at twice the step: differs where a kink lies within reach
+    for (int a = 0; a < 3; ++a) {
+      Vec3 e = Vec3::Zero();
+      e[a] = 2 * h;
+      fd2[a] = (f.sdf(p + e) - f.sdf(p - e)) / (4 * h);
+    }
+    if ((fd - fd2).norm() > 1e-6 || std::abs(fd.norm() - 1.0) > 1e-6) continue;
+    Vec3 g;
+    const double s = f.sdf(p, &g);
+    EXPECT_NEAR(s, f.sdf(p), 0.0);
+    EXPECT_LT((g - fd).norm(), 1e-6) << "at (" << p.transpose() / um << ") µm";
+    ++checked;
+  }
+  EXPECT_EQ(checked, 500);
 }
 
 TEST(FunnelGeometry, SdfAtTheTipAndTheExpansionCorners) {

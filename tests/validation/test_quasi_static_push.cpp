@@ -3,6 +3,7 @@
 // quasi-static limit requires (DESIGN §3).
 #include <gtest/gtest.h>
 
+#include "solver/critical/quasi_static_evaluator.hpp"
 #include "solver/quasistatic/quasi_static_push.hpp"
 
 using namespace pcrit;
@@ -11,26 +12,54 @@ namespace {
 QuasiStaticOptions coarse_options() {
   QuasiStaticOptions o;
   o.dp_step_pa = 2.0;
-  o.dp_max_pa = 10.0;
-  o.rel_tol = 0.2;
   return o;
+}
+
+CriticalResult coarse_critical(const Scene& scene, double max_dp_pa, double rel_tol) {
+  CriticalOptions c;
+  c.bisection.max_dp_pa = max_dp_pa;
+  c.bisection.rel_tol = rel_tol;
+  QuasiStaticEvaluatorOptions q;
+  q.push = coarse_options();
+  return critical_pressure(scene, c, quasi_static_evaluator_factory(q));
 }
 }  // namespace
 
 TEST(QuasiStaticPush, AWidePorePassesAndARigidCellBlocks) {
   Scene scene;
   scene.d_over_r0 = 0.3;
-  const QuasiStaticOptions o = coarse_options();
-  // w = 6 µm: the flat cell (7.8 µm across) folds only a little; measured 2.25 Pa at this
-  // resolution, against 17.75 Pa for the paper's w = 2.4 µm (docs/results.md).
+  // w = 6 µm: the flat cell (7.8 µm across) folds only a little (docs/results.md: a few Pa at
+  // this resolution, against ≈ 20 Pa for the paper's w = 2.4 µm).
   scene.geometry.w_m = 6e-6;
-  const QuasiStaticCritical wide = QuasiStaticPush(scene, o).critical();
-  ASSERT_TRUE(wide.dp_c_pa.has_value());
-  EXPECT_LT(*wide.dp_c_pa, 4.0);
+  const CriticalResult wide = coarse_critical(scene, 20.0, 0.2);
+  ASSERT_EQ(wide.status, "converged");
+  EXPECT_LT(wide.dp_c_pa, 4.0);
   scene.geometry.w_m = 2.4e-6;
   scene.membrane.gs_n_per_m = 1e-3;  // 200 × healthy: nothing in range deforms it enough
-  const QuasiStaticCritical rigid = QuasiStaticPush(scene, o).critical();
-  EXPECT_FALSE(rigid.dp_c_pa.has_value());
+  const CriticalResult rigid = coarse_critical(scene, 10.0, 0.2);
+  EXPECT_EQ(rigid.status, "blocks_at_max");
+}
+
+// DESIGN §3: ΔP_c = (G_s/R0) F(T/R0, w/R0, κ/(G_s R0²)) when k_d, k_v scale with G_s, so doubling
+// G_s and κ together doubles ΔP_c. The loading step doubles with them (it is part of the path).
+TEST(QuasiStaticPush, DoublingGsAndKappaDoublesTheCriticalPressure) {
+  Scene scene;
+  scene.d_over_r0 = 0.3;
+  scene.geometry.w_m = 3.0e-6;
+  const double tol = 0.02;
+  const CriticalResult base = coarse_critical(scene, 200.0, tol);
+  scene.membrane.gs_n_per_m *= 2;
+  scene.membrane.kappa_j *= 2;
+  CriticalOptions c;
+  c.bisection.max_dp_pa = 400.0;
+  c.bisection.rel_tol = tol;
+  QuasiStaticEvaluatorOptions q;
+  q.push = coarse_options();
+  q.push.dp_step_pa *= 2;
+  const CriticalResult doubled = critical_pressure(scene, c, quasi_static_evaluator_factory(q));
+  ASSERT_EQ(base.status, "converged");
+  ASSERT_EQ(doubled.status, "converged");
+  EXPECT_NEAR(doubled.dp_c_pa / base.dp_c_pa, 2.0, 2.0 * tol) << base.dp_c_pa << " → " << doubled.dp_c_pa;
 }
 
 // Every term scales with (G_s, κ, ΔP) together, so the blocked equilibrium at (2 G_s, 2 κ, 2 ΔP)

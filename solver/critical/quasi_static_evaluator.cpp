@@ -1,0 +1,80 @@
+#include "solver/critical/quasi_static_evaluator.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <iterator>
+#include <map>
+#include <memory>
+
+namespace pcrit {
+
+namespace {
+class QuasiStaticEvaluator : public OutcomeEvaluator {
+ public:
+  QuasiStaticEvaluator(const Scene& scene, const QuasiStaticEvaluatorOptions& o)
+      : push_(scene, o.push), opt_(o) {
+    blocked_[0.0] = push_.start_m();
+  }
+
+  Evaluation evaluate(double dp_pa, double t_max_factor) override {
+    const auto t0 = std::chrono::steady_clock::now();
+    Evaluation ev;
+    ev.dp_pa = dp_pa;
+    ev.t_max_factor = t_max_factor;
+    // The highest blocked equilibrium strictly below dp_pa (the unloaded cell at 0).
+    auto from = std::prev(blocked_.lower_bound(dp_pa));
+    ev.warm_start = from->first > 0.0;
+    double p = from->first;
+    Vec3List x = from->second;
+    ev.outcome = Outcome::Blocked;
+    while (p < dp_pa) {
+      p = std::min(p + opt_.push.dp_step_pa, dp_pa);
+      if (dp_pa - p < 1e-9 * dp_pa) p = dp_pa;
+      QuasiStaticState s = push_.solve(p, x, t_max_factor);
+      if (opt_.on_state) opt_.on_state(s);
+      if (s.outcome == QuasiStaticOutcome::Passed) {
+        ev.outcome = Outcome::Passed;
+        break;
+      }
+      if (s.outcome == QuasiStaticOutcome::Undecided) {
+        ev.outcome = Outcome::Undecided;
+        break;
+      }
+      x = std::move(s.x_m);
+      blocked_[p] = x;
+    }
+    ev.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return ev;
+  }
+
+ private:
+  QuasiStaticPush push_;
+  QuasiStaticEvaluatorOptions opt_;
+  std::map<double, Vec3List> blocked_;  // ΔP → equilibrium of the loading path
+};
+}  // namespace
+
+nlohmann::json to_json(const QuasiStaticOptions& o) {
+  return {{"wall", {{"range_over_d", o.wall.range_over_d},
+                    {"max_range_m", o.wall.max_range_m},
+                    {"min_range_over_d", o.wall.min_range_over_d},
+                    {"stiffness_over_ks", o.wall.stiffness_over_ks},
+                    {"stiffness_over_load", o.wall.stiffness_over_load}}},
+          {"seal_margin_over_d", o.seal_margin_over_d},
+          {"step_width_over_d", o.step_width_over_d},
+          {"residual_over_gs_d", o.residual_over_gs_d},
+          {"unplugged_volume_fraction", o.unplugged_volume_fraction},
+          {"max_evaluations", o.max_evaluations},
+          {"stall_window", o.stall_window},
+          {"stall_over_d", o.stall_over_d},
+          {"dp_step_pa", o.dp_step_pa}};
+}
+
+EvaluatorFactory quasi_static_evaluator_factory(const QuasiStaticEvaluatorOptions& options) {
+  EvaluatorFactory f;
+  f.make = [options](const Scene& scene) { return std::make_unique<QuasiStaticEvaluator>(scene, options); };
+  f.run_options = {{"model", "quasi-static-membrane"}, {"push", to_json(options.push)}};
+  return f;
+}
+
+}  // namespace pcrit
