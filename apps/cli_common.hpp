@@ -59,7 +59,7 @@ EvaluatorFactory evaluator_factory(const CriticalCliOptions& c);
 
 // Options of the quasi-static push (its loading step, seal, and with `wall_rule` the membrane–wall
 // range, which otherwise comes from the run options), bound to `o`.
-void add_quasi_static_options(CLI::App* sub, QuasiStaticOptions& o, bool wall_rule = false);
+void add_quasi_static_options(CLI::App* sub, QuasiStaticEvaluatorOptions& o, bool wall_rule = false);
 
 // Registered subcommands (one per apps/cmd_*.cpp).
 Command register_geometry(CLI::App& app);

@@ -27,8 +27,9 @@ void add_critical_options(CLI::App* sub, CriticalCliOptions& c) {
   sub->add_flag("--no-cache", c.no_cache, "run every evaluation again (results are still stored)")->group(g);
 }
 
-void add_quasi_static_options(CLI::App* sub, QuasiStaticOptions& o, bool wall_rule) {
+void add_quasi_static_options(CLI::App* sub, QuasiStaticEvaluatorOptions& e, bool wall_rule) {
   const std::string g = "Quasi-static push";
+  QuasiStaticOptions& o = e.push;
   sub->add_option("--dp-step-pa", o.dp_step_pa, "loading increment of ΔP from the equilibrium below [Pa]")
       ->check(CLI::Range(0.01, 20.0))->capture_default_str()->group(g);
   sub->add_option("--seal-margin-over-d", o.seal_margin_over_d,
@@ -44,6 +45,9 @@ void add_quasi_static_options(CLI::App* sub, QuasiStaticOptions& o, bool wall_ru
   }
   sub->add_option("--fire-steps", o.max_evaluations, "FIRE steps per ΔP before it is undecided (still creeping)")
       ->check(CLI::Range(1000, 10000000))->capture_default_str()->group(g);
+  sub->add_flag("--cold-ramp{false}", e.warm_start,
+                "ramp every ΔP from the unloaded cell instead of from the blocked equilibrium just below it")
+      ->group(g);
 }
 
 EvaluatorFactory evaluator_factory(const CriticalCliOptions& c) {

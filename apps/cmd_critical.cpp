@@ -20,7 +20,7 @@ Command register_critical(CLI::App& app) {
   add_scene_options(sub, scene);
   add_run_options(sub, opts->coupled.run);
   add_critical_options(sub, *opts);
-  add_quasi_static_options(sub, opts->quasi_static.push);
+  add_quasi_static_options(sub, opts->quasi_static);
   add_json_option(sub, *json_path);
   return {sub, [=]() {
             validate_scene(*scene);

@@ -27,7 +27,7 @@ Command register_design(CLI::App& app) {
   auto w_range = std::make_shared<std::vector<double>>(std::vector<double>{1.7, 3.2});
   add_scene_options(sub, scene);
   add_json_option(sub, *json_path);
-  add_model_options(sub, choice, {"surrogate", "sph"}, false);
+  add_model_options(sub, choice, {"surrogate", "sph", "quasi-static"}, false);
   sub->add_option("--healthy-gs", o->healthy_gs_n_per_m, "healthy population's mean G_s [N/m] (≈ 5.3e-6)")
       ->check(CLI::Range(1e-8, 1e-3))
       ->capture_default_str();

@@ -28,7 +28,7 @@ Command register_fit(CLI::App& app) {
   auto method = std::make_shared<std::string>("both");
   add_scene_options(sub, scene);
   add_json_option(sub, *json_path);
-  add_model_options(sub, choice, {"surrogate", "sph"}, false);
+  add_model_options(sub, choice, {"surrogate", "sph", "quasi-static"}, false);
   add_young_laplace_options(sub, choice);
   sub->add_option("--data", *data_path, "measured ΔP_c, CSV t_um,w_um,dp_c_pa,sigma_pa,group,source")
       ->check(CLI::ExistingFile)

@@ -25,7 +25,7 @@ Command register_isostiffness(CLI::App& app) {
   auto n_w = std::make_shared<int>(31);
   add_scene_options(sub, scene);
   add_json_option(sub, *json_path);
-  add_model_options(sub, choice, {"surrogate", "sph"}, false);
+  add_model_options(sub, choice, {"surrogate", "sph", "quasi-static"}, false);
   sub->add_option("--gs-list", *gs_list, "shear moduli G_s [N/m], one curve each")
       ->check(CLI::Range(1e-8, 1e-3))
       ->capture_default_str();

@@ -22,7 +22,7 @@ Command register_predict(CLI::App& app) {
   auto json_path = std::make_shared<std::string>();
   add_scene_options(sub, scene);
   add_json_option(sub, *json_path);
-  add_model_options(sub, choice, {"surrogate", "sph", "young-laplace"}, true);
+  add_model_options(sub, choice, {"surrogate", "sph", "quasi-static", "young-laplace"}, true);
   auto check_table = std::make_shared<bool>(false);
   sub->add_flag("--check-table", *check_table,
                 "instead of predicting: report the --table's interpolation error at held-back nodes (every other "

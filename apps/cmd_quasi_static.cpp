@@ -51,7 +51,7 @@ Command register_quasi_static(CLI::App& app) {
   add_scene_options(sub, scene);
   add_json_option(sub, *json_path);
   add_critical_options(sub, *opts);
-  add_quasi_static_options(sub, opts->quasi_static.push, true);
+  add_quasi_static_options(sub, opts->quasi_static, true);
   sub->add_option("--vtk", *vtk_path, "write the highest blocked equilibrium to this .vtp file");
   return {sub, [scene, json_path, vtk_path, opts]() {
             validate_scene(*scene);

@@ -63,7 +63,7 @@ Command register_sweep(CLI::App& app) {
   add_scene_options(sub, scene);
   add_run_options(sub, opts->coupled.run);
   add_critical_options(sub, *opts);
-  add_quasi_static_options(sub, opts->quasi_static.push);
+  add_quasi_static_options(sub, opts->quasi_static);
   add_json_option(sub, *json_path);
   sub->add_option("--grid", *grid, "grid over scene keys (see above)")->required();
   sub->add_option("--csv", *csv_path, "also write the points as CSV");

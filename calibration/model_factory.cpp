@@ -25,7 +25,9 @@ std::unique_ptr<CriticalPressureModel> make_model(const ModelChoice& c, const Sc
     if (!fn) throw InputError(kSphNotBuiltMessage);
     return std::make_unique<SphCriticalPressureModel>(scene, std::move(fn));
   }
-  throw InputError("--model: '" + c.name + "' is not one of surrogate, sph, young-laplace");
+  if (c.name == "quasi-static")
+    return std::make_unique<SphCriticalPressureModel>(scene, quasi_static_critical_pressure(), "quasi-static");
+  throw InputError("--model: '" + c.name + "' is not one of surrogate, sph, quasi-static, young-laplace");
 }
 
 }  // namespace pcrit::calib

@@ -10,7 +10,7 @@
 namespace pcrit::calib {
 
 struct ModelChoice {
-  std::string name = "surrogate";  // surrogate | sph | young-laplace
+  std::string name = "surrogate";  // surrogate | sph | quasi-static | young-laplace
   std::string table_path;          // surrogate: the F table (CSV)
   double tension_n_per_m = 0.0;    // young-laplace: cortical tension T_c (0 = not given)
   double rear_radius_m = 0.0;      // young-laplace: rear radius (0 = R0 of the scene)

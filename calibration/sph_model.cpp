@@ -2,11 +2,12 @@
 
 #include "solver/common/errors.hpp"
 #include "solver/critical/coupled_evaluator.hpp"
+#include "solver/critical/quasi_static_evaluator.hpp"
 
 namespace pcrit::calib {
 
-SphCriticalPressureModel::SphCriticalPressureModel(Scene base, SceneCriticalPressure dp_c_of_scene)
-    : base_(std::move(base)), dp_c_of_scene_(std::move(dp_c_of_scene)) {
+SphCriticalPressureModel::SphCriticalPressureModel(Scene base, SceneCriticalPressure dp_c_of_scene, std::string name)
+    : base_(std::move(base)), dp_c_of_scene_(std::move(dp_c_of_scene)), name_(std::move(name)) {
   if (!dp_c_of_scene_) throw InputError(kSphNotBuiltMessage);
 }
 
@@ -23,17 +24,25 @@ Prediction SphCriticalPressureModel::predict(const DesignPoint& p) const {
   return {dp_c_of_scene_(scene_for(p)), 0.0, ""};
 }
 
-SceneCriticalPressure built_in_sph_critical_pressure() {
-  // The bisection over coupled runs with default run and bisection options; a search that
+SceneCriticalPressure scene_critical_pressure(const EvaluatorFactory& factory) {
+  // The bisection over the factory's runs with default bisection options; a search that
   // does not converge is a numerical failure, never a number.
-  return [](const Scene& s) {
-    const CriticalResult r = critical_pressure(s, CriticalOptions{}, coupled_evaluator_factory({}));
+  return [factory](const Scene& s) {
+    const CriticalResult r = critical_pressure(s, CriticalOptions{}, factory);
     if (!r.converged)
       throw NumericalError("critical_not_converged", static_cast<long>(r.evaluations.size()),
                            "ΔP_c bisection ended with status '" + r.status + "', bracket [" + std::to_string(r.lo_pa) +
                                ", " + std::to_string(r.hi_pa) + "] Pa");
     return r.dp_c_pa;
   };
+}
+
+SceneCriticalPressure built_in_sph_critical_pressure() { return scene_critical_pressure(coupled_evaluator_factory({})); }
+
+SceneCriticalPressure quasi_static_critical_pressure() {
+  QuasiStaticEvaluatorOptions o;
+  o.push.dp_step_pa = 2.0;  // the loading step of the shipped tables (data/surrogate/README.md)
+  return scene_critical_pressure(quasi_static_evaluator_factory(o));
 }
 
 }  // namespace pcrit::calib

@@ -12,10 +12,11 @@ namespace pcrit::calib {
 
 using SceneCriticalPressure = std::function<double(const Scene&)>;
 
+// (Also the adapter for any other scene-level model, e.g. the quasi-static push, under its name.)
 class SphCriticalPressureModel final : public CriticalPressureModel {
  public:
-  SphCriticalPressureModel(Scene base, SceneCriticalPressure dp_c_of_scene);
-  std::string name() const override { return "sph"; }
+  SphCriticalPressureModel(Scene base, SceneCriticalPressure dp_c_of_scene, std::string name = "sph");
+  std::string name() const override { return name_; }
   Prediction predict(const DesignPoint& p) const override;
   // The scene one DesignPoint asks the SPH model about.
   Scene scene_for(const DesignPoint& p) const;
@@ -23,10 +24,13 @@ class SphCriticalPressureModel final : public CriticalPressureModel {
  private:
   Scene base_;
   SceneCriticalPressure dp_c_of_scene_;
+  std::string name_;
 };
 
 // The ΔP_c-of-a-scene function of this build: critical_pressure() over coupled runs.
 SceneCriticalPressure built_in_sph_critical_pressure();
+// The same over the quasi-static membrane push (2 Pa loading steps, as the shipped tables).
+SceneCriticalPressure quasi_static_critical_pressure();
 inline bool sph_model_available() { return static_cast<bool>(built_in_sph_critical_pressure()); }
 inline constexpr const char* kSphNotBuiltMessage =
     "--model sph: the SPH critical-pressure model is not built into this version of pcrit (the bisection in "

@@ -136,6 +136,10 @@ SurrogateTable make_surrogate_table(const std::vector<CriticalPressureSample>& s
   t.t_hat = distinct(ts);
   t.w_hat = distinct(ws);
   t.kappa_hat = distinct(ks);
+  if (t.t_hat.size() < 2 || t.w_hat.size() < 2 || t.kappa_hat.size() < 2)
+    throw InputError("surrogate table: needs at least 2 values of each of T/R0, w/R0 and kappa_hat (the grid has " +
+                     std::to_string(t.t_hat.size()) + " × " + std::to_string(t.w_hat.size()) + " × " +
+                     std::to_string(t.kappa_hat.size()) + ")");
   const std::size_t n = t.t_hat.size() * t.w_hat.size() * t.kappa_hat.size();
   std::vector<double> lo(n, 1e300), hi(n, -1e300), sum(n, 0.0);
   std::vector<int> count(n, 0);

@@ -22,7 +22,7 @@ class QuasiStaticEvaluator : public OutcomeEvaluator {
     ev.dp_pa = dp_pa;
     ev.t_max_factor = t_max_factor;
     // The highest blocked equilibrium strictly below dp_pa (the unloaded cell at 0).
-    auto from = std::prev(blocked_.lower_bound(dp_pa));
+    auto from = opt_.warm_start ? std::prev(blocked_.lower_bound(dp_pa)) : blocked_.begin();
     ev.warm_start = from->first > 0.0;
     double p = from->first;
     Vec3List x = from->second;
@@ -73,7 +73,8 @@ nlohmann::json to_json(const QuasiStaticOptions& o) {
 EvaluatorFactory quasi_static_evaluator_factory(const QuasiStaticEvaluatorOptions& options) {
   EvaluatorFactory f;
   f.make = [options](const Scene& scene) { return std::make_unique<QuasiStaticEvaluator>(scene, options); };
-  f.run_options = {{"model", "quasi-static-membrane"}, {"push", to_json(options.push)}};
+  f.run_options = {
+      {"model", "quasi-static-membrane"}, {"push", to_json(options.push)}, {"warm_start", options.warm_start}};
   return f;
 }
 

@@ -18,6 +18,8 @@ namespace pcrit {
 
 struct QuasiStaticEvaluatorOptions {
   QuasiStaticOptions push;
+  // false: every ΔP is ramped from the unloaded cell (a cold start, to check the warm one).
+  bool warm_start = true;
   std::function<void(const QuasiStaticState&)> on_state;  // each relaxed step (progress, details)
 };
 

@@ -2,6 +2,10 @@
 // and nothing is printed as a result.
 #include <gtest/gtest.h>
 
+#include <cstdio>
+#include <fstream>
+#include <iterator>
+
 #include "tests/cli/cli_runner.hpp"
 
 namespace pcrit::test {
@@ -52,6 +56,47 @@ TEST(SweepCli, GridAndDatabaseAreChecked) {
   r = run_pcrit("sweep" + kCoarse + " --grid \"t_um=2.0\" --db " + ::testing::TempDir() + "s.db");
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("t-um"), std::string::npos) << r.output;
+}
+
+
+// A quasi-static sweep over a 2 × 2 × 2 grid becomes a surrogate table that reproduces the
+// sweep at its nodes, with the provenance the table format requires; a rerun is served from
+// the database (resume), and a sweep that cannot cover a grid writes no table.
+TEST(SweepCli, QuasiStaticSweepWritesASurrogateTable) {
+  const std::string dir = ::testing::TempDir();
+  std::remove((dir + "qs.db").c_str());  // the first run must compute (TempDir outlives the test)
+  const std::string base = "sweep --config " + source_path("data/scenes/wu2015.toml") +
+                           " --d-over-r0 0.3 --method quasi-static --dp-step-pa 2 --tol 0.05 --db " + dir +
+                           "qs.db --grid \"t_um=3.0,3.6 w_um=2.7,3.0 kappa_j=2e-19,4e-19\" --csv " + dir + "qs.csv";
+  CliResult r = run_pcrit(base + " --surrogate-table " + dir + "qs_table.csv");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::ifstream table(dir + "qs_table.csv");
+  std::string text((std::istreambuf_iterator<char>(table)), std::istreambuf_iterator<char>());
+  for (const char* key : {"# source: quasi-static", "# resolution: d/R0 = 0.3", "# code_version:", "# command: pcrit sweep"})
+    EXPECT_NE(text.find(key), std::string::npos) << key << "\n" << text;
+  // ΔP_c at a node from the table equals the sweep's.
+  std::ifstream csv(dir + "qs.csv");
+  std::string header, row;
+  std::getline(csv, header);
+  std::getline(csv, row);  // t = 3.0, w = 2.7, κ = 2e-19
+  const double dp_sweep = std::stod(row.substr(row.find(',', row.find(',', row.find(',') + 1) + 1) + 1));
+  r = run_pcrit("predict --model surrogate --table " + dir + "qs_table.csv --t-um 3.0 --w-um 2.7 --kappa-j 2e-19 --json " +
+                dir + "qs_pred.json");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::ifstream pred(dir + "qs_pred.json");
+  std::string ptext((std::istreambuf_iterator<char>(pred)), std::istreambuf_iterator<char>());
+  const auto at = ptext.find("\"dp_c_pa\":");
+  ASSERT_NE(at, std::string::npos) << ptext;
+  EXPECT_NEAR(std::stod(ptext.substr(at + 10)) / dp_sweep, 1.0, 1e-5) << ptext;  // the CSV has 6 digits
+  // Rerun: every point from the store.
+  r = run_pcrit(base);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(r.output.find("converged\n"), std::string::npos) << "a point was recomputed: " << r.output;
+  // One axis only: not a full (T, w, κ̂) grid.
+  r = run_pcrit("sweep --config " + source_path("data/scenes/wu2015.toml") +
+                " --d-over-r0 0.3 --method quasi-static --dp-step-pa 2 --tol 0.05 --db " + dir +
+                "qs.db --grid \"w_um=2.7,3.0\" --surrogate-table " + dir + "qs_bad.csv");
+  EXPECT_NE(r.exit_code, 0) << r.output;
 }
 
 }  // namespace
