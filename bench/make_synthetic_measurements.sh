@@ -1,29 +1,32 @@
 #!/usr/bin/env bash
 # Makes data/measured/synthetic_example.csv: SYNTHETIC measured ΔP_c for the worked example in
-# docs/results.md, drawn from the stand-in surrogate (data/surrogate/standin_synthetic.csv) at
-# known moduli with 5 % Gaussian noise. Not measurements: a test bed for `pcrit fit`.
-# Usage: bench/make_synthetic_measurements.sh [build/pcrit] [out.csv]
+# docs/results.md, drawn from a surrogate table (default the stand-in,
+# data/surrogate/standin_synthetic.csv) at known moduli with 5 % Gaussian noise. Not
+# measurements: a test bed for `pcrit fit`.
+# Usage: [TABLE=… CELL_GROUPS="name:gs …" SOURCE=…] bench/make_synthetic_measurements.sh [build/pcrit] [out.csv]
 set -euo pipefail
 PCRIT=${1:-build/pcrit}
 OUT=${2:-data/measured/synthetic_example.csv}
-TABLE=data/surrogate/standin_synthetic.csv
+TABLE=${TABLE:-data/surrogate/standin_synthetic.csv}
+CELL_GROUPS=${CELL_GROUPS:-"healthy:5.3e-6 ring:16e-6 trophozoite:21e-6"}
+SOURCE=${SOURCE:-synthetic stand-in}
 N=25
 {
-  echo "# SYNTHETIC example data (not measurements): stand-in surrogate $TABLE,"
-  echo "# kappa = 2e-19 J, G_s = 5.3e-6 (healthy), 16e-6 (ring), 21e-6 (trophozoite) N/m (Suresh et al. 2005 as quoted in DESIGN §6),"
+  echo "# SYNTHETIC example data (not measurements): surrogate $TABLE,"
+  echo "# kappa = 2e-19 J, groups name:G_s [N/m] $CELL_GROUPS (Suresh et al. 2005 as quoted in DESIGN §6),"
   echo "# T uniform in [2.6, 4.0] um, w uniform in [1.7, 3.2] um, sigma = 5 % of the true dp_c, Gaussian noise, awk srand(2026)."
   echo "# made by: bench/make_synthetic_measurements.sh on 2026-12-13"
   echo "t_um,w_um,dp_c_pa,sigma_pa,group,source"
-  awk -v n=$N 'BEGIN { srand(2026); split("healthy:5.3e-6 ring:16e-6 trophozoite:21e-6", g, " ");
-    for (k = 1; k <= 3; ++k) { split(g[k], p, ":");
+  awk -v n=$N -v groups="$CELL_GROUPS" 'BEGIN { srand(2026); ng = split(groups, g, " ");
+    for (k = 1; k <= ng; ++k) { split(g[k], p, ":");
       for (i = 0; i < n; ++i) { t = 2.6 + 1.4 * rand(); w = 1.7 + 1.5 * rand();
         u1 = rand(); if (u1 < 1e-12) u1 = 1e-12; z = sqrt(-2 * log(u1)) * cos(6.283185307179586 * rand());
         printf "%s %.3f %.3f %s\n", p[1], t, w, p[2] " " z } } }' |
   while read -r group t w gs z; do
     dp=$("$PCRIT" predict --model surrogate --table "$TABLE" --t-um "$t" --w-um "$w" --gs-n-per-m "$gs" --kappa-j 2e-19 |
          awk '{print $2}')
-    awk -v t="$t" -v w="$w" -v dp="$dp" -v z="$z" -v g="$group" \
-      'BEGIN { s = 0.05 * dp; printf "%.3f,%.3f,%.4g,%.3g,%s,synthetic stand-in\n", t, w, dp + s * z, s, g }'
+    awk -v t="$t" -v w="$w" -v dp="$dp" -v z="$z" -v g="$group" -v src="$SOURCE" \
+      'BEGIN { s = 0.05 * dp; printf "%.3f,%.3f,%.4g,%.3g,%s,%s\n", t, w, dp + s * z, s, g, src }'
   done
 } > "$OUT"
 echo "wrote $OUT"
