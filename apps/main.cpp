@@ -23,7 +23,11 @@ int main(int argc, char** argv) {
       cli::register_predict(app),  cli::register_young_laplace(app), cli::register_fit(app),
       cli::register_design(app),   cli::register_isostiffness(app), cli::register_quasi_static(app)};
 
-  for (int k = 0; k < argc; ++k) cli::command_line() += (k ? " " : "") + std::string(k ? argv[k] : "pcrit");
+  for (int k = 0; k < argc; ++k) {
+    const std::string a = k ? argv[k] : "pcrit";
+    const bool quote = a.find_first_of(" \t\"'") != std::string::npos;
+    cli::command_line() += (k ? " " : "") + (quote ? "\"" + a + "\"" : a);
+  }
   install_interrupt_handlers();
   try {
     app.parse(argc, argv);

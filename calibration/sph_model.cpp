@@ -40,9 +40,14 @@ SceneCriticalPressure scene_critical_pressure(const EvaluatorFactory& factory) {
 SceneCriticalPressure built_in_sph_critical_pressure() { return scene_critical_pressure(coupled_evaluator_factory({})); }
 
 SceneCriticalPressure quasi_static_critical_pressure() {
-  QuasiStaticEvaluatorOptions o;
-  o.push.dp_step_pa = 2.0;  // the loading step of the shipped tables (data/surrogate/README.md)
-  return scene_critical_pressure(quasi_static_evaluator_factory(o));
+  // The loading step in units of G_s/R0: 2 Pa at the paper's G_s = 5 µN/m, R0 = 3.9 µm, the step
+  // of the shipped table (data/surrogate/README.md); scaled with G_s/R0 so that the loading path,
+  // and with it ΔP_c R0/G_s, depends on (T/R0, w/R0, κ̂) only (DESIGN §3).
+  return [](const Scene& s) {
+    QuasiStaticEvaluatorOptions o;
+    o.push.dp_step_pa = 2.0 / (5e-6 / 3.9e-6) * s.membrane.gs_n_per_m / s.membrane.shape.r0_m;
+    return scene_critical_pressure(quasi_static_evaluator_factory(o))(s);
+  };
 }
 
 }  // namespace pcrit::calib

@@ -29,7 +29,8 @@ class SphCriticalPressureModel final : public CriticalPressureModel {
 
 // The ΔP_c-of-a-scene function of this build: critical_pressure() over coupled runs.
 SceneCriticalPressure built_in_sph_critical_pressure();
-// The same over the quasi-static membrane push (2 Pa loading steps, as the shipped tables).
+// The same over the quasi-static membrane push (loading steps of 1.56 G_s/R0: 2 Pa at the paper's
+// G_s, as the shipped table).
 SceneCriticalPressure quasi_static_critical_pressure();
 inline bool sph_model_available() { return static_cast<bool>(built_in_sph_critical_pressure()); }
 inline constexpr const char* kSphNotBuiltMessage =
