@@ -14,7 +14,6 @@
 // plugging it (passed). ΔP is raised in steps from the previous equilibrium (quasi-static
 // loading, solver/critical/quasi_static_evaluator.hpp) and ΔP_c found by the same bracketed
 // bisection as for the coupled run.
-#include <functional>
 #include <optional>
 #include <vector>
 
