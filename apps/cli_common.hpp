@@ -38,6 +38,9 @@ void apply_config_file(CLI::App* sub);
 // Writes `j` to `path` (no-op for an empty path). Throws InputError if it cannot.
 void write_json(const std::string& path, const nlohmann::json& j);
 
+// Adds --wall-range-over-d (up to max_over_d) and --wall-range-max-um, bound to `w`.
+void add_wall_range_options(CLI::App* sub, MembraneWallRule& w, const std::string& group, double max_over_d);
+
 // Adds the coupled-run options (--t-max-s, guards, repulsion …) bound to `r`.
 void add_run_options(CLI::App* sub, RunOptions& r);
 

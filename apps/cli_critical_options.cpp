@@ -35,14 +35,7 @@ void add_quasi_static_options(CLI::App* sub, QuasiStaticEvaluatorOptions& e, boo
   sub->add_option("--seal-margin-over-d", o.seal_margin_over_d,
                   "a side gap below r_c + this · d counts as sealed (no leak) [d]")
       ->check(CLI::Range(0.0, 2.0))->capture_default_str()->group(g);
-  if (wall_rule) {
-    sub->add_option("--wall-range-over-d", o.wall.range_over_d, "membrane–wall repulsion range [d] (paper: 1)")
-        ->check(CLI::Range(0.05, 2.0))->capture_default_str()->group(g);
-    sub->add_option_function<double>(
-           "--wall-range-max-um", [&o](double v) { o.wall.max_range_m = v * 1e-6; },
-           "largest membrane–wall repulsion range [µm], whatever d (default 0.3)")
-        ->check(CLI::Range(0.01, 2.0))->group(g);
-  }
+  if (wall_rule) add_wall_range_options(sub, o.wall, g, 2.0);
   sub->add_option("--fire-steps", o.max_evaluations, "FIRE steps per ΔP before it is undecided (still creeping)")
       ->check(CLI::Range(1000, 10000000))->capture_default_str()->group(g);
   sub->add_flag("--cold-ramp{false}", e.warm_start,

@@ -3,6 +3,15 @@
 
 namespace pcrit::cli {
 
+void add_wall_range_options(CLI::App* sub, MembraneWallRule& w, const std::string& group, double max_over_d) {
+  sub->add_option("--wall-range-over-d", w.range_over_d, "membrane–wall repulsion range [d] (paper: 1)")
+      ->check(CLI::Range(0.05, max_over_d))->capture_default_str()->group(group);
+  sub->add_option_function<double>(
+         "--wall-range-max-um", [&w](double v) { w.max_range_m = v * 1e-6; },
+         "largest membrane–wall repulsion range [µm], whatever d (default 0.3)")
+      ->check(CLI::Range(0.01, 2.0))->group(group);
+}
+
 void add_run_options(CLI::App* sub, RunOptions& r) {
   const std::string g = "Run";
   sub->add_option("--t-max-s", r.t_max_s, "simulated time limit [s]; neither passed nor blocked by then: undecided")
@@ -20,12 +29,7 @@ void add_run_options(CLI::App* sub, RunOptions& r) {
       ->check(CLI::Range(0.01, 10.0))->capture_default_str()->group(g);
   sub->add_option("--substep-safety", r.substep_safety, "membrane sub-step as a fraction of the Verlet limit 2/ω [1]")
       ->check(CLI::Range(0.01, 0.95))->capture_default_str()->group(g);
-  sub->add_option("--wall-range-over-d", r.coupling.wall.range_over_d, "membrane–wall repulsion range [d] (paper: 1)")
-      ->check(CLI::Range(0.05, 3.0))->capture_default_str()->group(g);
-  sub->add_option_function<double>(
-         "--wall-range-max-um", [&r](double v) { r.coupling.wall.max_range_m = v * 1e-6; },
-         "largest membrane–wall repulsion range [µm], whatever d (default 0.3)")
-      ->check(CLI::Range(0.01, 2.0))->group(g);
+  add_wall_range_options(sub, r.coupling.wall, g, 3.0);
   sub->add_option("--membrane-wall-contact", r.coupling.membrane_wall_contact,
                   "sph: membrane particles also feel the wall particles' SPH forces (stay ≈ d/2 off the wall); "
                   "repulsion: only the membrane–wall repulsion holds them off")

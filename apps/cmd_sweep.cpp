@@ -12,6 +12,23 @@
 namespace pcrit::cli {
 
 namespace {
+calib::CriticalPressureSample sample_at(const GridPoint& p, double dp_c_pa) {
+  const Scene& s = p.scene;
+  return {s.geometry.t_m, s.geometry.w_m, s.membrane.gs_n_per_m, s.membrane.kappa_j, dp_c_pa};
+}
+
+// Before any run: the grid must fill a full (T/R0, w/R0, κ̂) table (the same check as the
+// table's, on a placeholder ΔP_c), so that a sweep of hours does not end without one.
+void check_table_grid(const std::vector<GridPoint>& points, const Scene& base) {
+  std::vector<calib::CriticalPressureSample> samples;
+  for (const auto& p : points) samples.push_back(sample_at(p, 1.0));
+  try {
+    calib::make_surrogate_table(samples, base.membrane.shape.r0_m, {});
+  } catch (const InputError& e) {
+    throw InputError(std::string("--surrogate-table with this --grid: ") + e.what());
+  }
+}
+
 // The sweep as a surrogate table (calibration/surrogate_table.hpp), with its provenance.
 void write_table(const std::string& path, const Scene& base, const CriticalCliOptions& opts,
                  const std::vector<SweepPointResult>& results, const std::string& command) {
@@ -21,8 +38,7 @@ void write_table(const std::string& path, const Scene& base, const CriticalCliOp
       throw NumericalError("sweep_not_converged", r.evaluations,
                            "--surrogate-table: a point ended with status '" + r.status + "' (bracket [" +
                                std::to_string(r.lo_pa) + ", " + std::to_string(r.hi_pa) + "] Pa); no table written");
-    const Scene& s = r.point.scene;
-    samples.push_back({s.geometry.t_m, s.geometry.w_m, s.membrane.gs_n_per_m, s.membrane.kappa_j, r.dp_c_pa});
+    samples.push_back(sample_at(r.point, r.dp_c_pa));
   }
   char date[32];
   const std::time_t now = std::time(nullptr);
@@ -75,6 +91,7 @@ Command register_sweep(CLI::App& app) {
             finish_critical_options(*opts);
             if (opts->critical.db_path.empty()) throw InputError("--db FILE is required for a sweep");
             const auto points = expand_grid(*scene, parse_grid(*grid));
+            if (!table_path->empty()) check_table_grid(points, *scene);
             const auto t0 = std::chrono::steady_clock::now();
             const EvaluatorFactory factory = evaluator_factory(*opts);
             nlohmann::json out = nlohmann::json::array();

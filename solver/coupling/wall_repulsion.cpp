@@ -19,21 +19,17 @@ Vec3 wall_repulsion_force(const Funnel& funnel, const WallRepulsionParams& w, co
   // the force is its exact gradient (a single min-distance would jump across the corner's
   // bisector and make a vertex there chatter).
   Vec3 f = Vec3::Zero();
+  // One wall at distance s with unit sdf gradient g (into the solid): −∇E = −k (r_c − s) g.
+  auto repel = [&](double s, const Vec3& g) {
+    if (s >= w.range_m) return;
+    const double overlap = w.range_m - s;
+    if (energy) *energy += 0.5 * w.stiffness_n_per_m * overlap * overlap;
+    f -= w.stiffness_n_per_m * overlap * g;
+  };
   double gx = 0, gy = 0;
   const double s_side = -funnel.side_sdf_m(p.x(), p.y(), &gx, &gy);
-  if (s_side < w.range_m) {
-    const double overlap = w.range_m - s_side;
-    if (energy) *energy += 0.5 * w.stiffness_n_per_m * overlap * overlap;
-    // −∇E = k (r_c − s) ∇s = −k (r_c − s) ∇sdf: away from the wall.
-    f.x() -= w.stiffness_n_per_m * overlap * gx;
-    f.y() -= w.stiffness_n_per_m * overlap * gy;
-  }
-  const double s_z = 0.5 * funnel.thickness_m() - std::abs(p.z());
-  if (s_z < w.range_m) {
-    const double overlap = w.range_m - s_z;
-    if (energy) *energy += 0.5 * w.stiffness_n_per_m * overlap * overlap;
-    f.z() -= w.stiffness_n_per_m * overlap * (p.z() < 0 ? -1.0 : 1.0);
-  }
+  repel(s_side, Vec3(gx, gy, 0));
+  repel(0.5 * funnel.thickness_m() - std::abs(p.z()), Vec3(0, 0, p.z() < 0 ? -1.0 : 1.0));
   return f;
 }
 

@@ -49,7 +49,7 @@ double segment_distance(double px, double py, double ax, double ay, double bx, d
 }
 }  // namespace
 
-double Funnel::sdf_2d(double x, double y, double* gx, double* gy) const {
+double Funnel::side_sdf_m(double x, double y, double* gx, double* gy) const {
   // The region is symmetric in y and contains y = 0, so the distance to the whole boundary
   // equals the distance from (x, |y|) to the upper wall polyline (mirroring only shortens).
   // The gradient is the unit vector from the closest wall point (exact away from the medial axis).
@@ -92,7 +92,7 @@ double Funnel::sdf(const Vec3& p, Vec3* grad) const {
   // The fluid is the product A × [-T/2, T/2] of the 2D outline A and the slab, for which
   // the distance to the boundary separates exactly.
   double gx = 0, gy = 0;
-  const double da = sdf_2d(p.x(), p.y(), grad ? &gx : nullptr, grad ? &gy : nullptr);
+  const double da = side_sdf_m(p.x(), p.y(), grad ? &gx : nullptr, grad ? &gy : nullptr);
   const double dz = std::abs(p.z()) - 0.5 * p_.t_m;
   const double gz = p.z() < 0 ? -1.0 : 1.0;
   if (da <= 0.0 && dz <= 0.0) {

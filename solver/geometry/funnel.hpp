@@ -38,16 +38,11 @@ class Funnel {
   Vec3 normal(const Vec3& p) const;
   // Signed distance to the side walls in the (x, y) plane (< 0 in the fluid), and its gradient
   // if asked (the unit vector from the nearest wall point).
-  double side_sdf_m(double x, double y, double* gx = nullptr, double* gy = nullptr) const {
-    return sdf_2d(x, y, gx, gy);
-  }
+  double side_sdf_m(double x, double y, double* gx = nullptr, double* gy = nullptr) const;
   // Fluid volume of one unit: T · (a W + l2 (w + l2 tanθ)), a = l1 + l3.
   double fluid_volume_m3() const;
 
  private:
-  // Signed distance to the side walls in the (x, y) plane, and its gradient if asked.
-  double sdf_2d(double x, double y, double* gx = nullptr, double* gy = nullptr) const;
-
   GeometryParams p_;
   double length_, chamber_width_, taper_start_width_, taper_start_x_, tan_angle_;
 };

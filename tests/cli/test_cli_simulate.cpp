@@ -96,7 +96,9 @@ TEST(SweepCli, QuasiStaticSweepWritesASurrogateTable) {
   r = run_pcrit("sweep --config " + source_path("data/scenes/wu2015.toml") +
                 " --d-over-r0 0.3 --method quasi-static --dp-step-pa 2 --tol 0.05 --db " + dir +
                 "qs.db --grid \"w_um=2.7,3.0\" --surrogate-table " + dir + "qs_bad.csv");
-  EXPECT_NE(r.exit_code, 0) << r.output;
+  EXPECT_EQ(r.exit_code, 2) << r.output;  // refused before any run
+  EXPECT_NE(r.output.find("--surrogate-table"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("ΔP_c ="), std::string::npos) << "a point ran: " << r.output;
 }
 
 }  // namespace
