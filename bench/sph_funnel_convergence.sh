@@ -9,8 +9,8 @@
 #        CASES="0.3:5 0.2:5" bench/sph_funnel_convergence.sh   (d/R0:ΔP pairs; default below)
 set -e
 B=${1:-build}
-OUT=docs/data/sph_funnel_convergence.csv
-HIST=docs/data/sph_funnel_history
+OUT=${OUT:-docs/data/sph_funnel_convergence.csv}
+HIST=${HIST:-docs/data/sph_funnel_history}
 CASES=${CASES:-"0.3:5 0.2:5 0.15:5 0.15:2.5 0.1:5"}
 WINDOWS=${WINDOWS:-8}
 LAST=${LAST:-4}

@@ -79,6 +79,16 @@ std::vector<ChoiceField> make_choice_fields() {
                [](Scene& s, const std::string& v) {
                  s.membrane.bending_reference = v == "flat" ? BendingReference::Flat : BendingReference::Initial;
                }});
+  f.push_back({"wall-velocity",
+               "ghost velocity of the wall particles (no slip, docs/model.md): linear (the velocity profile continued "
+               "linearly into the wall) or quadratic (a fitted α s + β s² continued, exact for Poiseuille flow)",
+               {"linear", "quadratic"},
+               [](const Scene& s) {
+                 return std::string(s.fluid.wall_velocity == sph::WallVelocity::Quadratic ? "quadratic" : "linear");
+               },
+               [](Scene& s, const std::string& v) {
+                 s.fluid.wall_velocity = v == "quadratic" ? sph::WallVelocity::Quadratic : sph::WallVelocity::Linear;
+               }});
   return f;
 }
 

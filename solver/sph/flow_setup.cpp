@@ -123,10 +123,7 @@ SphSettings funnel_settings(const Scene& scene, const Funnel& funnel, const Vec3
   SphSettings set = settings_for(h, rho0, cs, scene.dp_pa, g);
   set.lattice_spacing_m = lattice_spacing_m;
   set.wall_sdf = [funnel](const Vec3& r) { return funnel.sdf(r); };
-  // Linear: the unbounded quadratic fit blew up at the staircase of the taper walls (density
-  // guard at step ≈ 2000, d = 0.15 R0, ΔP = 5 Pa); the bounded one runs (R = 3.33e15 Pa·s/m³
-  // after 5000 steps) but needed one sound-speed raise for a velocity spike (2026-12-13).
-  set.wall_velocity = WallVelocity::Linear;
+  set.wall_velocity = scene.fluid.wall_velocity;  // why Linear by default: docs/model.md
   return set;
 }
 

@@ -2,6 +2,15 @@
 // Fluid constants for the weakly compressible SPH model (DESIGN §4). SI units.
 namespace pcrit {
 
+namespace sph {
+// How wall particles get the velocity the viscous term sees (no slip).
+enum class WallVelocity {
+  Adami,      // 2 v_w − ṽ (Adami et al. 2012, Eq. 22)
+  Linear,     // v_w − (d_w/s̄)(ṽ − v_w): the profile continued linearly to the wall particle's depth
+  Quadratic,  // v_w + u(−d_w), u(s) = α s + β s² fitted to the fluid seen (exact for Poiseuille)
+};
+}  // namespace sph
+
 struct FluidParams {
   double mu_out_pa_s = 1.2e-3;   // plasma viscosity
   double mu_in_pa_s = 6.0e-3;    // cytoplasm viscosity
@@ -9,6 +18,7 @@ struct FluidParams {
   double density_scale = 1.0;    // numerical density factor (DESIGN §4: allowed while Re ≤ 0.1)
   double mach_max = 0.1;         // sound speed chosen so the peak Mach number stays below this
   double h_over_d = 1.3;         // smoothing length / particle spacing; kernel support is 2h
+  sph::WallVelocity wall_velocity = sph::WallVelocity::Linear;  // the funnel walls' ghost velocity
 };
 
 }  // namespace pcrit

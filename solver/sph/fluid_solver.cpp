@@ -168,8 +168,55 @@ void FluidSolver::extrapolate_walls() {
   }
 }
 
+void FluidSolver::compute_kernel_correction() {
+  const std::size_t n = p_.size();
+  b_inv_.resize(n);
+  const auto* __restrict off = nl_.offsets().data();
+  const auto* __restrict nb = nl_.neighbours().data();
+  const double Lx = domain_.period(0), Ly = domain_.period(1), Lz = domain_.period(2);
+  const double ix = domain_.inv_period(0), iy = domain_.inv_period(1), iz = domain_.inv_period(2);
+  const double inv_h = kernel_.inv_h, c5 = -5.0 * kernel_.alpha * inv_h * inv_h;
+  const double* __restrict x = p_.x.data();
+  const double* __restrict y = p_.y.data();
+  const double* __restrict z = p_.z.data();
+  const double* __restrict m = p_.mass_kg.data();
+  const double* __restrict rho = p_.rho_kg_per_m3.data();
+  const Phase* __restrict ph = p_.phase.data();
+  const bool skip_membrane_walls = !s_.membrane_wall_pairs;
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    if (ph[i] == Phase::Wall) continue;
+    const double xi = x[i], yi = y[i], zi = z[i];
+    double bxx = 0, byy = 0, bzz = 0, bxy = 0, bxz = 0, byz = 0;
+    const bool skip_walls = skip_membrane_walls && ph[i] == Phase::Membrane;
+    for (std::uint32_t k = off[i]; k < off[i + 1]; ++k) {
+      const std::uint32_t j = nb[k];
+      if (skip_walls && ph[j] == Phase::Wall) continue;
+      double rx = xi - x[j], ry = yi - y[j], rz = zi - z[j];
+      rx -= Lx * std::nearbyint(rx * ix), ry -= Ly * std::nearbyint(ry * iy), rz -= Lz * std::nearbyint(rz * iz);
+      const double t = std::max(0.0, 1.0 - 0.5 * inv_h * std::sqrt(rx * rx + ry * ry + rz * rz));
+      // (x_j − x_i) ⊗ ∇_iW_ij = −F r r^T
+      const double f = -m[j] / rho[j] * c5 * t * t * t;
+      bxx += f * rx * rx, byy += f * ry * ry, bzz += f * rz * rz;
+      bxy += f * rx * ry, bxz += f * rx * rz, byz += f * ry * rz;
+    }
+    // Inverse of the symmetric 3×3 by cofactors; identity where B is near singular.
+    const double cxx = byy * bzz - byz * byz, cxy = bxz * byz - bxy * bzz, cxz = bxy * byz - bxz * byy;
+    const double det = bxx * cxx + bxy * cxy + bxz * cxz;
+    if (!(det > 0.1)) {
+      b_inv_[i] = {1, 1, 1, 0, 0, 0};
+      continue;
+    }
+    const double id = 1.0 / det;
+    b_inv_[i] = {cxx * id, (bxx * bzz - bxz * bxz) * id, (bxx * byy - bxy * bxy) * id,
+                 cxy * id, cxz * id, (bxy * bxz - bxx * byz) * id};
+  }
+}
+
 void FluidSolver::compute_rates() {
   const std::size_t n = p_.size();
+  const bool corrected = s_.continuity == Continuity::KernelCorrected;
+  if (corrected) compute_kernel_correction();
   const auto* __restrict off = nl_.offsets().data();
   const auto* __restrict nb = nl_.neighbours().data();
   const Vec3 g = body_factor_ * s_.body_accel_m_per_s2;
@@ -199,7 +246,8 @@ void FluidSolver::compute_rates() {
     const double xi = x[i], yi = y[i], zi = z[i];
     const double vxi = vx[i], vyi = vy[i], vzi = vz[i];
     const double rhoi = rho[i], pi_over = pr[i] / (rhoi * rhoi), mui = mu[i];
-    double axi = 0, ayi = 0, azi = 0, dr = 0;
+    double axi = 0, ayi = 0, azi = 0;
+    double hxx = 0, hxy = 0, hxz = 0, hyx = 0, hyy = 0, hyz = 0, hzx = 0, hzy = 0, hzz = 0;
     const bool skip_walls = skip_membrane_walls && ph[i] == Phase::Membrane;
     for (std::uint32_t k = off[i]; k < off[i + 1]; ++k) {
       const std::uint32_t j = nb[k];
@@ -220,8 +268,18 @@ void FluidSolver::compute_rates() {
       axi += fp * rx + fv * (vxi - gvx[j]);
       ayi += fp * ry + fv * (vyi - gvy[j]);
       azi += fp * rz + fv * (vzi - gvz[j]);
-      // Continuity: walls move with their own (prescribed) velocity.
-      dr += mj / rhoj * F * ((vxi - vx[j]) * rx + (vyi - vy[j]) * ry + (vzi - vz[j]) * rz);
+      // Continuity: walls move with their own (prescribed) velocity, not the ghost one (with the
+      // ghost, the disordered duct at 10 across flows +3.8 % instead of +2.2 %, session 6).
+      const double fd = mj / rhoj * F;
+      const double ux = fd * (vxi - vx[j]), uy = fd * (vyi - vy[j]), uz = fd * (vzi - vz[j]);
+      hxx += ux * rx, hxy += ux * ry, hxz += ux * rz;
+      hyx += uy * rx, hyy += uy * ry, hyz += uy * rz;
+      hzx += uz * rx, hzy += uz * ry, hzz += uz * rz;
+    }
+    double dr = hxx + hyy + hzz;
+    if (corrected) {
+      const auto& b = b_inv_[i];  // xx, yy, zz, xy, xz, yz
+      dr = b[0] * hxx + b[1] * hyy + b[2] * hzz + b[3] * (hxy + hyx) + b[4] * (hxz + hzx) + b[5] * (hyz + hzy);
     }
     const double inv_mi = 1.0 / m[i];
     p_.ax[i] = axi + g.x() + p_.fx_ext[i] * inv_mi;

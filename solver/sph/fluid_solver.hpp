@@ -11,21 +11,22 @@
 // Continuity rather than summation density: a lattice cut by walls and by a curved
 // membrane starts at ρ0 exactly (no spurious initial pressure, DESIGN §4 trap), and the
 // membrane particles, which do not sit on the lattice, need no kernel-deficiency correction.
+#include <array>
 #include <functional>
 #include <string>
 
 #include "solver/sph/domain.hpp"
+#include "solver/sph/fluid_params.hpp"
 #include "solver/sph/kernel.hpp"
 #include "solver/sph/neighbour_list.hpp"
 #include "solver/sph/particles.hpp"
 
 namespace pcrit::sph {
 
-// How wall particles get the velocity the viscous term sees (no slip).
-enum class WallVelocity {
-  Adami,      // 2 v_w − ṽ (Adami et al. 2012, Eq. 22)
-  Linear,     // v_w − (d_w/s̄)(ṽ − v_w): the profile continued linearly to the wall particle's depth
-  Quadratic,  // v_w + u(−d_w), u(s) = α s + β s² fitted to the fluid seen (exact for Poiseuille)
+// How the continuity equation's velocity divergence is discretised.
+enum class Continuity {
+  Standard,         // ∇·v_i = Σ_j V_j (v_j − v_i)·∇_iW_ij
+  KernelCorrected,  // ∇_iW_ij → B_i⁻¹ ∇_iW_ij, B_i = Σ_j V_j (x_j − x_i) ⊗ ∇_iW_ij (exact for linear v)
 };
 
 struct SphSettings {
@@ -47,6 +48,7 @@ struct SphSettings {
   // explicit stability limit and single particles shot off at up to 100 × the flow speed
   // (cell-free funnel, d = 0.2 R0: 1e-2 vs 3.4e-4 m/s, session 5).
   double max_mirror_ratio = 3.0;
+  Continuity continuity = Continuity::KernelCorrected;
   // Spacing of the initial lattice. When set, the Morris viscous operator is normalised so
   // that it is exact for quadratic velocity fields on that lattice (its second moment
   // Σ V_j F r² r²/(r² + η²) equals −3): at h = 1.3 d the raw sum is 3 % short, which shows
@@ -127,6 +129,9 @@ class FluidSolver {
   NeighbourList nl_;
   double body_factor_ = 1.0;
   double visc_norm_ = 1.0;
+  // B_i⁻¹ (symmetric: xx, yy, zz, xy, xz, yz) of every particle, for Continuity::KernelCorrected.
+  std::vector<std::array<double, 6>> b_inv_;
+  void compute_kernel_correction();
   std::vector<double> wall_dist_;  // |sdf|: depth of walls (fixed), distance of fluid (per step)
   bool wall_depth_valid_ = false;  // wall entries of wall_dist_ match the current particle order
 };

@@ -25,13 +25,15 @@ TEST(SphPoiseuilleSlow, DuctQuadratic) { converges(true, WallVelocity::Quadratic
 
 // The same duct from a disordered packing (fluid particles shifted by up to ±0.3 d per axis):
 // the flow where the funnel's converging flow has turned the lattice into a disordered
-// packing. Measured 2026-12-13 (docs/results.md): 8–13 % too slow with either wall model and
-// not converging with n — a known defect of this solver on disordered packings, not a target.
-// The bound only guards against it getting worse.
+// packing. With the standard continuity equation it ran 8–13 % too slow at every resolution
+// (session 5); the kernel-corrected one (session 6) converges like the lattice.
 TEST(SphPoiseuilleSlow, DuctFromDisorderedPacking) {
-  for (WallVelocity w : {WallVelocity::Linear, WallVelocity::Quadratic})
-    for (int n : {5, 10, 20}) {
-      const auto c = pcrit::sph::testing::run_channel_case(true, n, w, 1e-4, 0.6);
-      EXPECT_LT(std::abs(c.q_error()), 0.15) << "n = " << n;
-    }
+  for (WallVelocity w : {WallVelocity::Linear, WallVelocity::Quadratic}) {
+    const auto c5 = run_channel_case(true, 5, w, 1e-4, 0.6), c10 = run_channel_case(true, 10, w, 1e-4, 0.6),
+               c20 = run_channel_case(true, 20, w, 1e-4, 0.6);
+    EXPECT_LT(std::abs(c5.q_error()), 0.15);
+    EXPECT_LT(std::abs(c10.q_error()), 0.03);
+    EXPECT_LT(std::abs(c20.q_error()), 0.03);
+    EXPECT_LT(std::abs(c20.uc_error()), 0.03);
+  }
 }

@@ -3,6 +3,7 @@
 // the same thread count agree bit for bit; the time-step limits are the stated ones.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <random>
 
 #include "solver/sph/flow_runner.hpp"
@@ -199,4 +200,53 @@ TEST(SphSolver, MembraneWallPairsCanBeLeftToTheRepulsion) {
   EXPECT_EQ(mem_off.norm(), 0.0);
   EXPECT_EQ(plasma_off, plasma_on);
   EXPECT_TRUE(plasma_on.isApprox(mem_on, 1e-12));  // same configuration, same force, when the pairs are on
+}
+
+// The kernel-corrected continuity equation (Bonet & Lok 1999) gives the exact divergence of a
+// linear velocity field v = A x on a disordered packing; the standard one does not. Without the
+// correction a shear flow on such a packing compresses the fluid (Σ V_j F x_ij z_ij ≠ 0) and the
+// pressure that builds up resists the flow: a duct from a disordered start ran 8.8 % slow at 10
+// across (validation SphPoiseuille.DuctFromADisorderedPacking).
+TEST(SphSolver, KernelCorrectedContinuityIsExactForLinearFlowOnADisorderedPacking) {
+  const double d = 1e-6, h = 1.3 * d;
+  const int n = 14;
+  Domain dom;
+  dom.lo_m = Vec3::Constant(-d);
+  dom.hi_m = Vec3::Constant((n + 1) * d);
+  dom.periodic = {false, false, false};
+  Eigen::Matrix3d A;
+  A << 0.3, 2.0, -0.7, 0.1, -0.5, 1.1, 0.9, 0.4, 0.6;  // 1/s; trace 0.4
+  A *= 1e3;
+  auto max_error = [&](Continuity c) {
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<double> u(-0.3, 0.3);
+    Particles p;
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < n; ++j)
+        for (int k = 0; k < n; ++k) {
+          const Vec3 r = d * (Vec3(i + 0.5, j + 0.5, k + 0.5) + Vec3(u(rng), u(rng), u(rng)));
+          p.add(r, A * r, 1e-15, 1000, 1e-3, Phase::Plasma);
+        }
+    SphSettings s;
+    s.h_m = h;
+    s.continuity = c;
+    FluidSolver f(dom, std::move(p), s);
+    f.compute_rates();
+    const auto& q = f.particles();
+    double err = 0;
+    int interior = 0;
+    for (std::size_t i = 0; i < q.size(); ++i) {
+      const Vec3 r = q.position(i);
+      if ((r.array() < 2.5 * h).any() || (r.array() > n * d - 2.5 * h).any()) continue;  // full support only
+      // ρ̇/ρ = −∇·v = −tr A
+      err = std::max(err, std::abs(q.drho_dt[i] / q.rho_kg_per_m3[i] + A.trace()) / A.norm());
+      ++interior;
+    }
+    EXPECT_GT(interior, 100);
+    return err;
+  };
+  const double corrected = max_error(Continuity::KernelCorrected), standard = max_error(Continuity::Standard);
+  std::printf("max |∇·v − tr A| / |A|: kernel-corrected %.2e, standard %.3f\n", corrected, standard);
+  EXPECT_LT(corrected, 1e-12);
+  EXPECT_GT(standard, 0.05);
 }

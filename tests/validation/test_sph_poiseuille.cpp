@@ -41,3 +41,12 @@ TEST(SphPoiseuille, DuctLinearWallAtFiveAcross) {
   EXPECT_LT(std::abs(c5.uc_error()), 0.08);
   EXPECT_LT(std::abs(c5.q_error()), 0.2);
 }
+
+TEST(SphPoiseuille, DuctFromADisorderedPackingIsWithinThreePercentAtTenAcross) {
+  // Fluid particles shifted by up to ±0.3 d per axis, as the funnel's converging flow leaves
+  // them. With the standard continuity equation the shear compressed this packing and the
+  // pressure that built up slowed the flow by 8.8 % (session 5); kernel-corrected: +2.2 %.
+  const auto c = run_channel_case(true, 10, WallVelocity::Linear, 1e-4, 0.6);
+  EXPECT_LT(std::abs(c.q_error()), 0.03);
+  EXPECT_LT(std::abs(c.uc_error()), 0.03);
+}
