@@ -18,7 +18,7 @@ struct FluidParams {
   double density_scale = 1.0;    // numerical density factor (DESIGN §4: allowed while Re ≤ 0.1)
   double mach_max = 0.1;         // sound speed chosen so the peak Mach number stays below this
   double h_over_d = 1.3;         // smoothing length / particle spacing; kernel support is 2h
-  sph::WallVelocity wall_velocity = sph::WallVelocity::Linear;  // the funnel walls' ghost velocity
+  sph::WallVelocity wall_velocity = sph::WallVelocity::Quadratic;  // the funnel walls' ghost velocity (docs/model.md)
 };
 
 }  // namespace pcrit

@@ -168,9 +168,9 @@ void FluidSolver::extrapolate_walls() {
   }
 }
 
-void FluidSolver::compute_kernel_correction() {
+void FluidSolver::compute_density_gradient() {
   const std::size_t n = p_.size();
-  b_inv_.resize(n);
+  grad_rho_.resize(n);
   const auto* __restrict off = nl_.offsets().data();
   const auto* __restrict nb = nl_.neighbours().data();
   const double Lx = domain_.period(0), Ly = domain_.period(1), Lz = domain_.period(2);
@@ -186,8 +186,8 @@ void FluidSolver::compute_kernel_correction() {
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     if (ph[i] == Phase::Wall) continue;
-    const double xi = x[i], yi = y[i], zi = z[i];
-    double bxx = 0, byy = 0, bzz = 0, bxy = 0, bxz = 0, byz = 0;
+    const double xi = x[i], yi = y[i], zi = z[i], rhoi = rho[i];
+    double bxx = 0, byy = 0, bzz = 0, bxy = 0, bxz = 0, byz = 0, gx = 0, gy = 0, gz = 0;
     const bool skip_walls = skip_membrane_walls && ph[i] == Phase::Membrane;
     for (std::uint32_t k = off[i]; k < off[i + 1]; ++k) {
       const std::uint32_t j = nb[k];
@@ -195,28 +195,35 @@ void FluidSolver::compute_kernel_correction() {
       double rx = xi - x[j], ry = yi - y[j], rz = zi - z[j];
       rx -= Lx * std::nearbyint(rx * ix), ry -= Ly * std::nearbyint(ry * iy), rz -= Lz * std::nearbyint(rz * iz);
       const double t = std::max(0.0, 1.0 - 0.5 * inv_h * std::sqrt(rx * rx + ry * ry + rz * rz));
-      // (x_j − x_i) ⊗ ∇_iW_ij = −F r r^T
-      const double f = -m[j] / rho[j] * c5 * t * t * t;
+      const double vf = m[j] / rho[j] * c5 * t * t * t;  // V_j F, ∇_iW_ij = F r_ij
+      const double f = -vf;                               // (x_j − x_i) ⊗ ∇_iW_ij = −F r r^T
       bxx += f * rx * rx, byy += f * ry * ry, bzz += f * rz * rz;
       bxy += f * rx * ry, bxz += f * rx * rz, byz += f * ry * rz;
+      // Density gradient within the particle's own phase (and the walls, which mirror its pressure):
+      // the jump across the membrane is not a gradient to diffuse.
+      if (ph[j] == ph[i] || ph[j] == Phase::Wall) {
+        const double dv = vf * (rho[j] - rhoi);
+        gx += dv * rx, gy += dv * ry, gz += dv * rz;
+      }
     }
-    // Inverse of the symmetric 3×3 by cofactors; identity where B is near singular.
+    // Inverse of the symmetric 3×3 by cofactors (det = 1 on a full lattice support); identity
+    // where B is near singular (a particle with most of its support empty).
     const double cxx = byy * bzz - byz * byz, cxy = bxz * byz - bxy * bzz, cxz = bxy * byz - bxz * byy;
     const double det = bxx * cxx + bxy * cxy + bxz * cxz;
-    if (!(det > 0.1)) {
-      b_inv_[i] = {1, 1, 1, 0, 0, 0};
-      continue;
+    std::array<double, 6> b{1, 1, 1, 0, 0, 0};  // xx, yy, zz, xy, xz, yz
+    if (det > 0.1) {
+      const double id = 1.0 / det;
+      b = {cxx * id, (bxx * bzz - bxz * bxz) * id, (bxx * byy - bxy * bxy) * id,
+           cxy * id, cxz * id, (bxy * bxz - bxx * byz) * id};
     }
-    const double id = 1.0 / det;
-    b_inv_[i] = {cxx * id, (bxx * bzz - bxz * bxz) * id, (bxx * byy - bxy * bxy) * id,
-                 cxy * id, cxz * id, (bxy * bxz - bxx * byz) * id};
+    grad_rho_[i] = {b[0] * gx + b[3] * gy + b[4] * gz, b[3] * gx + b[1] * gy + b[5] * gz,
+                    b[4] * gx + b[5] * gy + b[2] * gz};
   }
 }
 
 void FluidSolver::compute_rates() {
   const std::size_t n = p_.size();
-  const bool corrected = s_.continuity == Continuity::KernelCorrected;
-  if (corrected) compute_kernel_correction();
+  if (s_.density_diffusion > 0) compute_density_gradient();
   const auto* __restrict off = nl_.offsets().data();
   const auto* __restrict nb = nl_.neighbours().data();
   const Vec3 g = body_factor_ * s_.body_accel_m_per_s2;
@@ -225,6 +232,7 @@ void FluidSolver::compute_rates() {
   const double eta2 = 0.01 * s_.h_m * s_.h_m;  // Morris et al. (1997): keeps 1/(r² + η²) finite
   const double inv_h = kernel_.inv_h, c5 = -5.0 * kernel_.alpha * inv_h * inv_h;
   const double visc_norm = visc_norm_;
+  const double delta_hc = s_.density_diffusion * s_.h_m * s_.sound_speed_m_per_s;
   const double* __restrict x = p_.x.data();
   const double* __restrict y = p_.y.data();
   const double* __restrict z = p_.z.data();
@@ -246,9 +254,9 @@ void FluidSolver::compute_rates() {
     const double xi = x[i], yi = y[i], zi = z[i];
     const double vxi = vx[i], vyi = vy[i], vzi = vz[i];
     const double rhoi = rho[i], pi_over = pr[i] / (rhoi * rhoi), mui = mu[i];
-    double axi = 0, ayi = 0, azi = 0;
-    double hxx = 0, hxy = 0, hxz = 0, hyx = 0, hyy = 0, hyz = 0, hzx = 0, hzy = 0, hzz = 0;
+    double axi = 0, ayi = 0, azi = 0, dr = 0, diff = 0;
     const bool skip_walls = skip_membrane_walls && ph[i] == Phase::Membrane;
+    const bool diffuse = delta_hc > 0 && (ph[i] == Phase::Plasma || ph[i] == Phase::Cytoplasm);
     for (std::uint32_t k = off[i]; k < off[i + 1]; ++k) {
       const std::uint32_t j = nb[k];
       if (skip_walls && ph[j] == Phase::Wall) continue;
@@ -268,24 +276,25 @@ void FluidSolver::compute_rates() {
       axi += fp * rx + fv * (vxi - gvx[j]);
       ayi += fp * ry + fv * (vyi - gvy[j]);
       azi += fp * rz + fv * (vzi - gvz[j]);
-      // Continuity: walls move with their own (prescribed) velocity, not the ghost one (with the
-      // ghost, the disordered duct at 10 across flows +3.8 % instead of +2.2 %, session 6).
+      // Continuity: walls move with their own (prescribed) velocity.
       const double fd = mj / rhoj * F;
-      const double ux = fd * (vxi - vx[j]), uy = fd * (vyi - vy[j]), uz = fd * (vzi - vz[j]);
-      hxx += ux * rx, hxy += ux * ry, hxz += ux * rz;
-      hyx += uy * rx, hyy += uy * ry, hyz += uy * rz;
-      hzx += uz * rx, hzy += uz * ry, hzz += uz * rz;
-    }
-    double dr = hxx + hyy + hzz;
-    if (corrected) {
-      const auto& b = b_inv_[i];  // xx, yy, zz, xy, xz, yz
-      dr = b[0] * hxx + b[1] * hyy + b[2] * hzz + b[3] * (hxy + hyx) + b[4] * (hxz + hzx) + b[5] * (hyz + hzy);
+      dr += fd * ((vxi - vx[j]) * rx + (vyi - vy[j]) * ry + (vzi - vz[j]) * rz);
+      // δ-SPH (Antuono et al. 2010): ψ_ij = 2 [ρ_j − ρ_i − ½(∇ρ_i + ∇ρ_j)·(x_j − x_i)] (x_j − x_i)/r²,
+      // so ψ_ij·∇_iW_ij = −2 [ρ_j − ρ_i + ½(∇ρ_i + ∇ρ_j)·r_ij] F: zero for a linear density field,
+      // so it damps particle-scale noise but not the smooth pressure field of the flow. Within one
+      // fluid phase only: across the membrane it would bleed off the pressure jump the membrane holds.
+      if (diffuse && ph[j] == ph[i]) {
+        const auto& gi = grad_rho_[i];
+        const auto& gj = grad_rho_[j];
+        const double lin = 0.5 * ((gi[0] + gj[0]) * rx + (gi[1] + gj[1]) * ry + (gi[2] + gj[2]) * rz);
+        diff -= 2.0 * fd * (rhoj - rhoi + lin);
+      }
     }
     const double inv_mi = 1.0 / m[i];
     p_.ax[i] = axi + g.x() + p_.fx_ext[i] * inv_mi;
     p_.ay[i] = ayi + g.y() + p_.fy_ext[i] * inv_mi;
     p_.az[i] = azi + g.z() + p_.fz_ext[i] * inv_mi;
-    p_.drho_dt[i] = rhoi * dr;
+    p_.drho_dt[i] = rhoi * dr + delta_hc * diff;
   }
 }
 

@@ -23,12 +23,6 @@
 
 namespace pcrit::sph {
 
-// How the continuity equation's velocity divergence is discretised.
-enum class Continuity {
-  Standard,         // ∇·v_i = Σ_j V_j (v_j − v_i)·∇_iW_ij
-  KernelCorrected,  // ∇_iW_ij → B_i⁻¹ ∇_iW_ij, B_i = Σ_j V_j (x_j − x_i) ⊗ ∇_iW_ij (exact for linear v)
-};
-
 struct SphSettings {
   double h_m = 0.0;                  // smoothing length (support 2h)
   double rho0_kg_per_m3 = 1000.0;    // reference (numerical, i.e. scaled) density
@@ -48,7 +42,9 @@ struct SphSettings {
   // explicit stability limit and single particles shot off at up to 100 × the flow speed
   // (cell-free funnel, d = 0.2 R0: 1e-2 vs 3.4e-4 m/s, session 5).
   double max_mirror_ratio = 3.0;
-  Continuity continuity = Continuity::KernelCorrected;
+  // δ of the density diffusion term δ h c Σ_j V_j ψ_ij·∇_iW_ij (δ-SPH, Molteni & Colagrossi 2009)
+  // between particles of the same fluid phase (never walls or membrane); 0 switches it off.
+  double density_diffusion = 0.1;
   // Spacing of the initial lattice. When set, the Morris viscous operator is normalised so
   // that it is exact for quadratic velocity fields on that lattice (its second moment
   // Σ V_j F r² r²/(r² + η²) equals −3): at h = 1.3 d the raw sum is 3 % short, which shows
@@ -129,9 +125,10 @@ class FluidSolver {
   NeighbourList nl_;
   double body_factor_ = 1.0;
   double visc_norm_ = 1.0;
-  // B_i⁻¹ (symmetric: xx, yy, zz, xy, xz, yz) of every particle, for Continuity::KernelCorrected.
-  std::vector<std::array<double, 6>> b_inv_;
-  void compute_kernel_correction();
+  // Kernel-corrected ∇ρ_i = B_i⁻¹ Σ_j V_j (ρ_j − ρ_i) ∇_iW_ij, B_i = Σ_j V_j (x_j − x_i) ⊗ ∇_iW_ij
+  // (Randles & Libersky 1996; exact for a linear field on any packing), for the δ-SPH term.
+  std::vector<std::array<double, 3>> grad_rho_;
+  void compute_density_gradient();
   std::vector<double> wall_dist_;  // |sdf|: depth of walls (fixed), distance of fluid (per step)
   bool wall_depth_valid_ = false;  // wall entries of wall_dist_ match the current particle order
 };

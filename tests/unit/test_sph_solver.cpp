@@ -202,22 +202,24 @@ TEST(SphSolver, MembraneWallPairsCanBeLeftToTheRepulsion) {
   EXPECT_TRUE(plasma_on.isApprox(mem_on, 1e-12));  // same configuration, same force, when the pairs are on
 }
 
-// The kernel-corrected continuity equation (Bonet & Lok 1999) gives the exact divergence of a
-// linear velocity field v = A x on a disordered packing; the standard one does not. Without the
-// correction a shear flow on such a packing compresses the fluid (Σ V_j F x_ij z_ij ≠ 0) and the
-// pressure that builds up resists the flow: a duct from a disordered start ran 8.8 % slow at 10
-// across (validation SphPoiseuille.DuctFromADisorderedPacking).
-TEST(SphSolver, KernelCorrectedContinuityIsExactForLinearFlowOnADisorderedPacking) {
-  const double d = 1e-6, h = 1.3 * d;
+// The δ-SPH density diffusion (Antuono et al. 2010) on a disordered packing: zero for a linear
+// density field (the kernel-corrected gradient makes it so), a one-particle bump decays, and the
+// pair sums are antisymmetric (Σ V_i dρ_i/dt = 0).
+TEST(SphSolver, DensityDiffusionIgnoresLinearFieldsAndDampsABump) {
+  const double d = 1e-6, h = 1.3 * d, rho0 = 1000, eps = 1e-3;
   const int n = 14;
   Domain dom;
   dom.lo_m = Vec3::Constant(-d);
   dom.hi_m = Vec3::Constant((n + 1) * d);
   dom.periodic = {false, false, false};
-  Eigen::Matrix3d A;
-  A << 0.3, 2.0, -0.7, 0.1, -0.5, 1.1, 0.9, 0.4, 0.6;  // 1/s; trace 0.4
-  A *= 1e3;
-  auto max_error = [&](Continuity c) {
+  const Vec3 a = Vec3(0.3, -0.8, 0.5) / (n * d);  // density gradient direction and scale
+  SphSettings set;
+  set.h_m = h;
+  set.rho0_kg_per_m3 = rho0;
+  set.sound_speed_m_per_s = 1.0;
+  set.density_diffusion = 0.1;
+  const double scale = set.density_diffusion * h * set.sound_speed_m_per_s * rho0 * eps / (h * h);
+  auto solve = [&](bool bump) {
     std::mt19937 rng(3);
     std::uniform_real_distribution<double> u(-0.3, 0.3);
     Particles p;
@@ -225,28 +227,35 @@ TEST(SphSolver, KernelCorrectedContinuityIsExactForLinearFlowOnADisorderedPackin
       for (int j = 0; j < n; ++j)
         for (int k = 0; k < n; ++k) {
           const Vec3 r = d * (Vec3(i + 0.5, j + 0.5, k + 0.5) + Vec3(u(rng), u(rng), u(rng)));
-          p.add(r, A * r, 1e-15, 1000, 1e-3, Phase::Plasma);
+          const bool centre = i == n / 2 && j == n / 2 && k == n / 2;
+          const double rho = bump ? rho0 * (1 + (centre ? eps : 0)) : rho0 * (1 + eps * a.dot(r));
+          p.add(r, Vec3::Zero(), rho0 * d * d * d, rho, 1e-3, Phase::Plasma);
         }
-    SphSettings s;
-    s.h_m = h;
-    s.continuity = c;
-    FluidSolver f(dom, std::move(p), s);
+    FluidSolver f(dom, std::move(p), set);
     f.compute_rates();
+    return f;
+  };
+  {
+    const FluidSolver f = solve(false);
     const auto& q = f.particles();
-    double err = 0;
-    int interior = 0;
+    double worst = 0;
     for (std::size_t i = 0; i < q.size(); ++i) {
       const Vec3 r = q.position(i);
       if ((r.array() < 2.5 * h).any() || (r.array() > n * d - 2.5 * h).any()) continue;  // full support only
-      // ρ̇/ρ = −∇·v = −tr A
-      err = std::max(err, std::abs(q.drho_dt[i] / q.rho_kg_per_m3[i] + A.trace()) / A.norm());
-      ++interior;
+      worst = std::max(worst, std::abs(q.drho_dt[i]));
     }
-    EXPECT_GT(interior, 100);
-    return err;
-  };
-  const double corrected = max_error(Continuity::KernelCorrected), standard = max_error(Continuity::Standard);
-  std::printf("max |∇·v − tr A| / |A|: kernel-corrected %.2e, standard %.3f\n", corrected, standard);
-  EXPECT_LT(corrected, 1e-12);
-  EXPECT_GT(standard, 0.05);
+    EXPECT_LT(worst, 1e-9 * scale);
+  }
+  {
+    const FluidSolver f = solve(true);
+    const auto& q = f.particles();
+    double sum = 0, sum_abs = 0, centre = 0;
+    for (std::size_t i = 0; i < q.size(); ++i) {
+      const double v = q.mass_kg[i] / q.rho_kg_per_m3[i];
+      sum += v * q.drho_dt[i], sum_abs += v * std::abs(q.drho_dt[i]);
+      if (q.rho_kg_per_m3[i] > rho0) centre = q.drho_dt[i];
+    }
+    EXPECT_LT(centre, -0.1 * scale);  // the bump decays
+    EXPECT_LT(std::abs(sum), 1e-12 * sum_abs);
+  }
 }

@@ -42,11 +42,13 @@ TEST(SphPoiseuille, DuctLinearWallAtFiveAcross) {
   EXPECT_LT(std::abs(c5.q_error()), 0.2);
 }
 
-TEST(SphPoiseuille, DuctFromADisorderedPackingIsWithinThreePercentAtTenAcross) {
+TEST(SphPoiseuille, ADisorderedPackingFlowsLikeTheLattice) {
   // Fluid particles shifted by up to ±0.3 d per axis, as the funnel's converging flow leaves
-  // them. With the standard continuity equation the shear compressed this packing and the
-  // pressure that built up slowed the flow by 8.8 % (session 5); kernel-corrected: +2.2 %.
-  const auto c = run_channel_case(true, 10, WallVelocity::Linear, 1e-4, 0.6);
-  EXPECT_LT(std::abs(c.q_error()), 0.03);
-  EXPECT_LT(std::abs(c.uc_error()), 0.03);
+  // them. Without density diffusion the shear compressed this packing (the standard divergence
+  // is not exact for a shear flow on it) and the pressure that built up slowed the duct by
+  // 12 % against the lattice run (session 5); with δ-SPH (Antuono et al. 2010) it is −0.25 %.
+  const auto lattice = run_channel_case(true, 10, WallVelocity::Linear);
+  const auto disordered = run_channel_case(true, 10, WallVelocity::Linear, 1e-4, 0.6);
+  EXPECT_LT(std::abs(disordered.q_sim / lattice.q_sim - 1), 0.01);
+  EXPECT_LT(std::abs(disordered.uc_sim / lattice.uc_sim - 1), 0.02);
 }
