@@ -1,11 +1,11 @@
 # Q(t) of the cell-free funnel runs of bench/sph_funnel_convergence.sh (ΔP = 5 Pa): session 6
 # (δ-SPH; quadratic wall, and linear at d = 0.3 R0) against session 5 (no density diffusion, linear wall).
-set terminal pngcairo size 900,520
+set terminal pngcairo size 900,600
 set output 'docs/img/sph_funnel_history.png'
 set datafile separator ','
 set xlabel 't [ms]'
 set ylabel 'Q [10^{-15} m^3/s]'
-set key top right
+set key below maxrows 3
 set grid
 set yrange [1.2:2.0]
 H = 'docs/data/sph_funnel_history/'

@@ -11,9 +11,11 @@ import re, sys
 print("case,wall_velocity,n_across,q_error_pct,q_error_vs_particle_quadrature_pct,centreline_error_pct,steps")
 pat = re.compile(r"^\[(\w+)(, jittered)?\] (plane|duct)\s+n =\s*(\d+): .*?\(exact [^,]+, ([-+\d.]+) %; exact on the particles ([-+\d.]+) %\), "
                  r"u_c [^(]+\(exact [^,]+, ([-+\d.]+) %\), (\d+) steps")
+seen = set()  # the lattice ducts run twice (their own test and the disordered comparison)
 for line in open(sys.argv[1]):
     m = pat.match(line)
-    if m:
+    if m and m.group(0) not in seen:
+        seen.add(m.group(0))
         wall, jit, case, n, q, qp, uc, steps = m.groups()
         print(f"{case}{'_disordered' if jit else ''},{wall},{n},{float(q):.3f},{float(qp):.3f},{float(uc):.3f},{steps}")
 PY

@@ -42,8 +42,11 @@ struct SphSettings {
   // explicit stability limit and single particles shot off at up to 100 × the flow speed
   // (cell-free funnel, d = 0.2 R0: 1e-2 vs 3.4e-4 m/s, session 5).
   double max_mirror_ratio = 3.0;
-  // δ of the density diffusion term δ h c Σ_j V_j ψ_ij·∇_iW_ij (δ-SPH, Molteni & Colagrossi 2009)
-  // between particles of the same fluid phase (never walls or membrane); 0 switches it off.
+  // δ of the density diffusion term δ h c Σ_j V_j ψ_ij·∇_iW_ij (δ-SPH: Molteni & Colagrossi 2009, ψ
+  // with the kernel-corrected density gradient of Antuono et al. 2010)
+  // between particles of the same fluid phase (never walls or membrane); 0 switches it off. Without
+  // it a sheared disordered packing compresses and its pressure slows the flow (duct, 10 across:
+  // −12 % against the lattice run, session 5).
   double density_diffusion = 0.1;
   // Spacing of the initial lattice. When set, the Morris viscous operator is normalised so
   // that it is exact for quadratic velocity fields on that lattice (its second moment
