@@ -45,7 +45,8 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"angle_negative_shoulder", "--taper-angle-deg 25", "", "--chamber-extra-um"},
         BadInput{"too_thin_for_cell", "--t-um 2.5", "", "--t-um"},
         BadInput{"too_thin_for_cell_file", "", "t-um = 2.0\n", "--t-um"},
-        BadInput{"bad_choice", "--bending-reference curved", "", "--bending-reference"}),
+        BadInput{"bad_choice", "--bending-reference curved", "", "--bending-reference"},
+        BadInput{"bad_wall_velocity", "--wall-velocity cubic", "", "--wall-velocity"}),
     [](const auto& info) { return info.param.name; });
 
 TEST(GeometryCli, RangeIsInTheMessage) {
