@@ -123,7 +123,7 @@ SphSettings funnel_settings(const Scene& scene, const Funnel& funnel, const Vec3
   SphSettings set = settings_for(h, rho0, cs, scene.dp_pa, g);
   set.lattice_spacing_m = lattice_spacing_m;
   set.wall_sdf = [funnel](const Vec3& r) { return funnel.sdf(r); };
-  set.wall_velocity = scene.fluid.wall_velocity;  // why Linear by default: docs/model.md
+  set.wall_velocity = scene.fluid.wall_velocity;  // the scene chooses; why quadratic by default: docs/model.md
   return set;
 }
 
