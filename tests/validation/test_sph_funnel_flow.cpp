@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <utility>
 
 #include "solver/sph/flow_runner.hpp"
 
@@ -35,37 +36,30 @@ FlowResult run_funnel(double dp_pa, double d_over_r0 = 0.3) {
               r.mach, r.max_density_deviation, r.steps, r.windows, r.peak_speed_m_per_s);
   return r;
 }
-// Both pressures once for the whole suite (≈ 1 min each on one core).
-const FlowResult& funnel_at(double dp_pa) {
-  static const FlowResult a = run_funnel(2.5), b = run_funnel(5.0);
-  return dp_pa == 2.5 ? a : b;
-}
 }  // namespace
 
-TEST(SphFunnelFlow, StokesFlowRateIsProportionalToPressureDrop) {
-  const FlowResult &a = funnel_at(2.5), &b = funnel_at(5.0);
+// One test, so that ctest (a process per test) runs the two pressures once: ≈ 2 × 130 s on one core.
+TEST(SphFunnelFlow, StokesLinearityAndMassConservation) {
+  const FlowResult a = run_funnel(2.5), b = run_funnel(5.0);
   ASSERT_EQ(a.windows, 2);
   ASSERT_EQ(b.windows, 2);
+  // Stokes regime: the flow rate is proportional to ΔP.
   EXPECT_NEAR(b.flow_rate_m3_per_s / a.flow_rate_m3_per_s, 2.0, 0.02);
   EXPECT_LT(b.reynolds, 0.1);
   EXPECT_LT(b.mach, 0.1);
   // Start-up with the ramped body force: density stays within Ma² of ρ0.
   EXPECT_LT(b.max_density_deviation, 0.01);
-  // No particle shoots off: the fastest particle at any sample stays near the window's typical
-  // peak (before the mirror-ratio cap: 30 × at d = 0.2 R0, up to 18 × here).
-  for (const FlowResult* r : {&a, &b}) EXPECT_LT(r->peak_speed_m_per_s, 1.5 * r->max_velocity_m_per_s);
-}
-
-TEST(SphFunnelFlow, SectionFlowRatesAgree) {
-  // Mass conservation: every section carries the mean flux within 1 % (issue 4), and the
-  // flux's own standard error is below that. Loosened in session 6 from 0.5 % to 1 %: with the
-  // quadratic wall and δ-SPH the last window's s.e. here is 0.55–0.75 % (the packing's Q̄
-  // fluctuations at 3 particles across T; 0.3–0.5 % with session 5's linear wall). The sections
-  // fluctuate with Q̄, so their comparison with the same window's mean is not limited by it.
-  for (double dp : {2.5, 5.0}) {
-    const FlowResult& r = funnel_at(dp);
-    ASSERT_EQ(r.windows, 2);
-    EXPECT_LT(r.flow_rate_sem_m3_per_s, 0.01 * r.flow_rate_m3_per_s);
-    for (double q : r.section_flow_rates_m3_per_s) EXPECT_NEAR(q / r.flow_rate_m3_per_s, 1.0, 0.01) << "ΔP = " << dp;
+  for (const auto& [dp, r] : {std::pair{2.5, &a}, std::pair{5.0, &b}}) {
+    // No particle shoots off: the fastest particle at any sample stays near the window's typical
+    // peak (before the mirror-ratio cap: 30 × at d = 0.2 R0, up to 18 × here).
+    EXPECT_LT(r->peak_speed_m_per_s, 1.5 * r->max_velocity_m_per_s);
+    // Mass conservation: every section carries the mean flux within 1 % (issue 4), and the
+    // flux's own standard error is below that. Loosened in session 6 from 0.5 % to 1 %: with the
+    // quadratic wall and δ-SPH the last window's s.e. here is 0.55–0.75 % (the packing's Q̄
+    // fluctuations at 3 particles across T; 0.3–0.5 % with session 5's linear wall). The sections
+    // fluctuate with Q̄, so their comparison with the same window's mean is not limited by it.
+    EXPECT_LT(r->flow_rate_sem_m3_per_s, 0.01 * r->flow_rate_m3_per_s);
+    for (double q : r->section_flow_rates_m3_per_s)
+      EXPECT_NEAR(q / r->flow_rate_m3_per_s, 1.0, 0.01) << "ΔP = " << dp;
   }
 }
