@@ -18,7 +18,9 @@ if(PCRIT_NATIVE)
 else()
   set(PCRIT_ARCH_FLAGS -march=x86-64-v2)
 endif()
-add_compile_options(-Wall -Wextra $<$<CONFIG:Release>:-O3> ${PCRIT_ARCH_FLAGS})
+# -fno-math-errno: nothing reads errno, and with it sqrt is an inline instruction, so the SPH
+# pair loops (omp simd) vectorise; IEEE results are unchanged.
+add_compile_options(-Wall -Wextra $<$<CONFIG:Release>:-O3> ${PCRIT_ARCH_FLAGS} -fno-math-errno)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Ceres REQUIRED)

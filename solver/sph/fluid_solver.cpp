@@ -102,13 +102,13 @@ void FluidSolver::extrapolate_walls() {
     // Wall particles do not move: their depth is recomputed only after a re-sort.
     const bool all = !wall_depth_valid_ || wall_dist_.size() != n;
     wall_dist_.resize(n);
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(dynamic, 256)
     for (std::size_t i = 0; i < n; ++i)
       if (all || p_.phase[i] != Phase::Wall) wall_dist_[i] = std::abs(s_.wall_sdf(p_.position(i)));
     wall_depth_valid_ = true;
   }
   const double* __restrict dist = wall_dist_.data();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(dynamic, 64)
   for (std::size_t i = 0; i < n; ++i) {
     if (p_.phase[i] != Phase::Wall) {
       p_.gvx[i] = p_.vx[i], p_.gvy[i] = p_.vy[i], p_.gvz[i] = p_.vz[i];
@@ -118,15 +118,20 @@ void FluidSolver::extrapolate_walls() {
     // Moments for the fit u(s) = α s + β s² of the fluid velocity (relative to the wall's)
     // against the fluid's distance s from the wall.
     double s1 = 0, s2 = 0, s3 = 0, s4 = 0, bx1 = 0, by1 = 0, bz1 = 0, bx2 = 0, by2 = 0, bz2 = 0;
+    const double* __restrict pr = p_.p_pa.data();
+    const double* __restrict vx = p_.vx.data();
+    const double* __restrict vy = p_.vy.data();
+    const double* __restrict vz = p_.vz.data();
+    const double vxi = vx[i], vyi = vy[i], vzi = vz[i];
     for (std::uint32_t k = off[i]; k < off[i + 1]; ++k) {
       const std::uint32_t j = nb[k];  // non-wall by construction of the list
       double rx = x[i] - x[j], ry = y[i] - y[j], rz = z[i] - z[j];
       rx -= Lx * std::nearbyint(rx * ix), ry -= Ly * std::nearbyint(ry * iy), rz -= Lz * std::nearbyint(rz * iz);
       const double w = kernel_.value(std::sqrt(rx * rx + ry * ry + rz * rz));
       sw += w;
-      spw += p_.p_pa[j] * w;
+      spw += pr[j] * w;
       srw += rho[j] * (gx * rx + gy * ry + gz * rz) * w;  // (g − a_w)·ρ_f r_wf, a_w = 0
-      const double ux = p_.vx[j] - p_.vx[i], uy = p_.vy[j] - p_.vy[i], uz = p_.vz[j] - p_.vz[i];
+      const double ux = vx[j] - vxi, uy = vy[j] - vyi, uz = vz[j] - vzi;
       svx += ux * w, svy += uy * w, svz += uz * w;
       const double sj = dist[j], ws = w * sj, ws2 = ws * sj;
       s1 += ws, s2 += ws * sj, s3 += ws2 * sj, s4 += ws2 * sj * sj;
@@ -168,134 +173,149 @@ void FluidSolver::extrapolate_walls() {
   }
 }
 
-void FluidSolver::compute_density_gradient() {
-  const std::size_t n = p_.size();
-  grad_rho_.resize(n);
-  const auto* __restrict off = nl_.offsets().data();
-  const auto* __restrict nb = nl_.neighbours().data();
-  const double Lx = domain_.period(0), Ly = domain_.period(1), Lz = domain_.period(2);
-  const double ix = domain_.inv_period(0), iy = domain_.inv_period(1), iz = domain_.inv_period(2);
-  const double inv_h = kernel_.inv_h, c5 = -5.0 * kernel_.alpha * inv_h * inv_h;
-  const double* __restrict x = p_.x.data();
-  const double* __restrict y = p_.y.data();
-  const double* __restrict z = p_.z.data();
-  const double* __restrict m = p_.mass_kg.data();
-  const double* __restrict rho = p_.rho_kg_per_m3.data();
-  const Phase* __restrict ph = p_.phase.data();
-  const bool skip_membrane_walls = !s_.membrane_wall_pairs;
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    if (ph[i] == Phase::Wall) continue;
-    const double xi = x[i], yi = y[i], zi = z[i], rhoi = rho[i];
-    double bxx = 0, byy = 0, bzz = 0, bxy = 0, bxz = 0, byz = 0, gx = 0, gy = 0, gz = 0;
-    const bool skip_walls = skip_membrane_walls && ph[i] == Phase::Membrane;
-    for (std::uint32_t k = off[i]; k < off[i + 1]; ++k) {
-      const std::uint32_t j = nb[k];
-      if (skip_walls && ph[j] == Phase::Wall) continue;
-      double rx = xi - x[j], ry = yi - y[j], rz = zi - z[j];
-      rx -= Lx * std::nearbyint(rx * ix), ry -= Ly * std::nearbyint(ry * iy), rz -= Lz * std::nearbyint(rz * iz);
-      const double t = std::max(0.0, 1.0 - 0.5 * inv_h * std::sqrt(rx * rx + ry * ry + rz * rz));
-      const double vf = m[j] / rho[j] * c5 * t * t * t;  // V_j F, ∇_iW_ij = F r_ij
-      const double f = -vf;                               // (x_j − x_i) ⊗ ∇_iW_ij = −F r r^T
-      bxx += f * rx * rx, byy += f * ry * ry, bzz += f * rz * rz;
-      bxy += f * rx * ry, bxz += f * rx * rz, byz += f * ry * rz;
-      // Density gradient within the particle's own phase (and the walls, which mirror its pressure):
-      // the jump across the membrane is not a gradient to diffuse.
-      if (ph[j] == ph[i] || ph[j] == Phase::Wall) {
-        const double dv = vf * (rho[j] - rhoi);
-        gx += dv * rx, gy += dv * ry, gz += dv * rz;
-      }
-    }
-    // Inverse of the symmetric 3×3 by cofactors (det = 1 on a full lattice support); identity
-    // where B is near singular (a particle with most of its support empty).
-    const double cxx = byy * bzz - byz * byz, cxy = bxz * byz - bxy * bzz, cxz = bxy * byz - bxz * byy;
-    const double det = bxx * cxx + bxy * cxy + bxz * cxz;
-    std::array<double, 6> b{1, 1, 1, 0, 0, 0};  // xx, yy, zz, xy, xz, yz
-    if (det > 0.1) {
-      const double id = 1.0 / det;
-      b = {cxx * id, (bxx * bzz - bxz * bxz) * id, (bxx * byy - bxy * bxy) * id,
-           cxy * id, cxz * id, (bxy * bxz - bxx * byz) * id};
-    }
-    grad_rho_[i] = {b[0] * gx + b[3] * gy + b[4] * gz, b[3] * gx + b[1] * gy + b[5] * gz,
-                    b[4] * gx + b[5] * gy + b[2] * gz};
-  }
-}
+namespace {
+// What one fluid or membrane particle i gathers from its Verlet neighbours in a rate
+// evaluation (the loop over i is the caller's). Everything a pair needs from j is a plain
+// array, the per-particle quotients (V_j, p_j/ρ_j²) are precomputed and the pair branches are
+// selects, so the inner loop vectorises (omp simd, gathers): the only divisions left are the
+// two that depend on the pair.
+struct PairRates {
+  const std::uint32_t* off;
+  const std::uint32_t* nb;
+  const double *x, *y, *z, *vx, *vy, *vz, *gvx, *gvy, *gvz;
+  const double *vol, *rho, *pover, *mu;
+  const std::int32_t* kind;  // Phase as int (a 32-bit gather)
+  const double *grx, *gry, *grz;  // ∇ρ of the last evaluation (δ-SPH)
+  double Lx, Ly, Lz, ix, iy, iz;
+  double inv_h, c5, eta2, visc_norm, delta_hc;
+  bool skip_membrane_walls;
 
-void FluidSolver::compute_rates() {
-  const std::size_t n = p_.size();
-  if (s_.density_diffusion > 0) compute_density_gradient();
-  const auto* __restrict off = nl_.offsets().data();
-  const auto* __restrict nb = nl_.neighbours().data();
-  const Vec3 g = body_factor_ * s_.body_accel_m_per_s2;
-  const double Lx = domain_.period(0), Ly = domain_.period(1), Lz = domain_.period(2);
-  const double ix = domain_.inv_period(0), iy = domain_.inv_period(1), iz = domain_.inv_period(2);
-  const double eta2 = 0.01 * s_.h_m * s_.h_m;  // Morris et al. (1997): keeps 1/(r² + η²) finite
-  const double inv_h = kernel_.inv_h, c5 = -5.0 * kernel_.alpha * inv_h * inv_h;
-  const double visc_norm = visc_norm_;
-  const double delta_hc = s_.density_diffusion * s_.h_m * s_.sound_speed_m_per_s;
-  const double* __restrict x = p_.x.data();
-  const double* __restrict y = p_.y.data();
-  const double* __restrict z = p_.z.data();
-  const double* __restrict vx = p_.vx.data();
-  const double* __restrict vy = p_.vy.data();
-  const double* __restrict vz = p_.vz.data();
-  const double* __restrict gvx = p_.gvx.data();
-  const double* __restrict gvy = p_.gvy.data();
-  const double* __restrict gvz = p_.gvz.data();
-  const double* __restrict m = p_.mass_kg.data();
-  const double* __restrict rho = p_.rho_kg_per_m3.data();
-  const double* __restrict pr = p_.p_pa.data();
-  const double* __restrict mu = p_.mu_pa_s.data();
-  const Phase* __restrict ph = p_.phase.data();
-  const bool skip_membrane_walls = !s_.membrane_wall_pairs;
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    if (ph[i] == Phase::Wall) continue;
+  struct Out {
+    double ax, ay, az, drho_dt;
+    double gx, gy, gz;  // kernel-corrected ∇ρ_i (Diffuse only)
+  };
+
+  template <bool Diffuse>
+  Out operator()(std::size_t i) const {
+    constexpr std::int32_t kWall = static_cast<std::int32_t>(Phase::Wall);
+    const std::int32_t ki = kind[i];
     const double xi = x[i], yi = y[i], zi = z[i];
     const double vxi = vx[i], vyi = vy[i], vzi = vz[i];
-    const double rhoi = rho[i], pi_over = pr[i] / (rhoi * rhoi), mui = mu[i];
+    const double rhoi = rho[i], pi_over = pover[i], mui = mu[i];
+    const double visc_i = 2.0 * visc_norm / rhoi;
+    // A membrane particle may not see the walls (SphSettings::membrane_wall_pairs).
+    const double wall_keep = skip_membrane_walls && ki == static_cast<std::int32_t>(Phase::Membrane) ? 0.0 : 1.0;
+    const double gix = Diffuse ? grx[i] : 0.0, giy = Diffuse ? gry[i] : 0.0, giz = Diffuse ? grz[i] : 0.0;
     double axi = 0, ayi = 0, azi = 0, dr = 0, diff = 0;
-    const bool skip_walls = skip_membrane_walls && ph[i] == Phase::Membrane;
-    const bool diffuse = delta_hc > 0 && (ph[i] == Phase::Plasma || ph[i] == Phase::Cytoplasm);
+    double bxx = 0, byy = 0, bzz = 0, bxy = 0, bxz = 0, byz = 0, gx = 0, gy = 0, gz = 0;
+#pragma omp simd reduction(+ : axi, ayi, azi, dr, diff, bxx, byy, bzz, bxy, bxz, byz, gx, gy, gz)
     for (std::uint32_t k = off[i]; k < off[i + 1]; ++k) {
       const std::uint32_t j = nb[k];
-      if (skip_walls && ph[j] == Phase::Wall) continue;
+      const std::int32_t kj = kind[j];
+      const bool wall = kj == kWall;
       double rx = xi - x[j], ry = yi - y[j], rz = zi - z[j];
       rx -= Lx * std::nearbyint(rx * ix), ry -= Ly * std::nearbyint(ry * iy), rz -= Lz * std::nearbyint(rz * iz);
       const double r2 = rx * rx + ry * ry + rz * rz;
       const double t = std::max(0.0, 1.0 - 0.5 * inv_h * std::sqrt(r2));
-      const double F = c5 * t * t * t;  // (dW/dr)/r, zero beyond 2h
-      const double rhoj = rho[j], mj = m[j];
+      const double F = (wall ? wall_keep : 1.0) * c5 * t * t * t;  // (dW/dr)/r, zero beyond 2h
+      const double vj = vol[j], rhoj = rho[j];
       // Momentum-conserving pressure gradient: −Σ m_j (p_i/ρ_i² + p_j/ρ_j²) ∇_i W_ij.
-      const double fp = -mj * (pi_over + pr[j] / (rhoj * rhoj)) * F;
-      // Morris et al. (1997) viscosity with the harmonic mean 2μ_iμ_j/(μ_i+μ_j) between phases;
-      // a wall takes the viscosity of the fluid it touches.
-      const double muj = ph[j] == Phase::Wall ? mui : mu[j];
-      const double muij = 2.0 * mui * muj / (mui + muj);
-      const double fv = visc_norm * mj * 2.0 * muij / (rhoi * rhoj) * F * r2 / (r2 + eta2);
+      const double fp = -vj * rhoj * (pi_over + pover[j]) * F;
+      // Morris et al. (1997) viscosity, m_j 2μ_ij/(ρ_i ρ_j) = V_j 2μ_ij/ρ_i, with the harmonic mean
+      // μ_ij = 2μ_iμ_j/(μ_i+μ_j) between phases; a wall takes the viscosity of the fluid it touches.
+      const double muj = wall ? mui : mu[j];
+      const double fv = visc_i * vj * (2.0 * mui * muj / (mui + muj)) * F * r2 / (r2 + eta2);
       axi += fp * rx + fv * (vxi - gvx[j]);
       ayi += fp * ry + fv * (vyi - gvy[j]);
       azi += fp * rz + fv * (vzi - gvz[j]);
       // Continuity: walls move with their own (prescribed) velocity.
-      const double fd = mj / rhoj * F;
+      const double fd = vj * F;
       dr += fd * ((vxi - vx[j]) * rx + (vyi - vy[j]) * ry + (vzi - vz[j]) * rz);
-      // δ-SPH (Antuono et al. 2010): ψ_ij = 2 [ρ_j − ρ_i − ½(∇ρ_i + ∇ρ_j)·(x_j − x_i)] (x_j − x_i)/r²,
-      // so ψ_ij·∇_iW_ij = −2 [ρ_j − ρ_i + ½(∇ρ_i + ∇ρ_j)·r_ij] F: zero for a linear density field,
-      // so it damps particle-scale noise but not the smooth pressure field of the flow. Within one
-      // fluid phase only: across the membrane it would bleed off the pressure jump the membrane holds.
-      if (diffuse && ph[j] == ph[i]) {
-        const auto& gi = grad_rho_[i];
-        const auto& gj = grad_rho_[j];
-        const double lin = 0.5 * ((gi[0] + gj[0]) * rx + (gi[1] + gj[1]) * ry + (gi[2] + gj[2]) * rz);
-        diff -= 2.0 * fd * (rhoj - rhoi + lin);
+      if constexpr (Diffuse) {
+        // B_i = Σ V_j (x_j − x_i) ⊗ ∇_iW_ij = −Σ V_j F r r^T, and Σ V_j (ρ_j − ρ_i) ∇_iW_ij within
+        // the particle's own phase and the walls (which mirror its pressure): the jump across the
+        // membrane is not a gradient to diffuse.
+        bxx -= fd * rx * rx, byy -= fd * ry * ry, bzz -= fd * rz * rz;
+        bxy -= fd * rx * ry, bxz -= fd * rx * rz, byz -= fd * ry * rz;
+        const bool same = kj == ki;
+        const double dv = same || wall ? fd * (rhoj - rhoi) : 0.0;
+        gx += dv * rx, gy += dv * ry, gz += dv * rz;
+        // δ-SPH (Antuono et al. 2010): ψ_ij = 2 [ρ_j − ρ_i − ½(∇ρ_i + ∇ρ_j)·(x_j − x_i)] (x_j − x_i)/r²,
+        // so ψ_ij·∇_iW_ij = −2 [ρ_j − ρ_i + ½(∇ρ_i + ∇ρ_j)·r_ij] F: zero for a linear density field,
+        // so it damps particle-scale noise but not the smooth pressure field of the flow. Within
+        // one fluid phase only: across the membrane it would bleed off the pressure jump it holds.
+        const double lin = 0.5 * ((gix + grx[j]) * rx + (giy + gry[j]) * ry + (giz + grz[j]) * rz);
+        diff -= same ? 2.0 * fd * (rhoj - rhoi + lin) : 0.0;
       }
     }
-    const double inv_mi = 1.0 / m[i];
-    p_.ax[i] = axi + g.x() + p_.fx_ext[i] * inv_mi;
-    p_.ay[i] = ayi + g.y() + p_.fy_ext[i] * inv_mi;
-    p_.az[i] = azi + g.z() + p_.fz_ext[i] * inv_mi;
-    p_.drho_dt[i] = rhoi * dr + delta_hc * diff;
+    Out o{axi, ayi, azi, rhoi * dr, 0, 0, 0};
+    if constexpr (Diffuse) {
+      const bool fluid = ki == static_cast<std::int32_t>(Phase::Plasma) || ki == static_cast<std::int32_t>(Phase::Cytoplasm);
+      if (fluid) o.drho_dt += delta_hc * diff;
+      // Kernel-corrected ∇ρ_i = B_i⁻¹ Σ_j V_j (ρ_j − ρ_i) ∇_iW_ij (Randles & Libersky 1996). Inverse of
+      // the symmetric 3×3 by cofactors (det = 1 on a full lattice support); identity where B is
+      // near singular (a particle with most of its support empty).
+      const double cxx = byy * bzz - byz * byz, cxy = bxz * byz - bxy * bzz, cxz = bxy * byz - bxz * byy;
+      const double det = bxx * cxx + bxy * cxy + bxz * cxz;
+      double b[6] = {1, 1, 1, 0, 0, 0};  // xx, yy, zz, xy, xz, yz
+      if (det > 0.1) {
+        const double id = 1.0 / det;
+        b[0] = cxx * id, b[1] = (bxx * bzz - bxz * bxz) * id, b[2] = (bxx * byy - bxy * bxy) * id;
+        b[3] = cxy * id, b[4] = cxz * id, b[5] = (bxy * bxz - bxx * byz) * id;
+      }
+      o.gx = b[0] * gx + b[3] * gy + b[4] * gz;
+      o.gy = b[3] * gx + b[1] * gy + b[5] * gz;
+      o.gz = b[4] * gx + b[5] * gy + b[2] * gz;
+    }
+    return o;
   }
+};
+}  // namespace
+
+void FluidSolver::compute_rates() {
+  const std::size_t n = p_.size();
+  const bool diffuse = s_.density_diffusion > 0;
+  vol_.resize(n), pover_.resize(n), kind_.resize(n);
+  const double* __restrict m = p_.mass_kg.data();
+  const double* __restrict rho = p_.rho_kg_per_m3.data();
+  const double* __restrict pr = p_.p_pa.data();
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    vol_[i] = m[i] / rho[i];
+    pover_[i] = pr[i] / (rho[i] * rho[i]);
+    kind_[i] = static_cast<std::int32_t>(p_.phase[i]);
+  }
+  PairRates pr_{nl_.offsets().data(), nl_.neighbours().data(),
+                p_.x.data(), p_.y.data(), p_.z.data(), p_.vx.data(), p_.vy.data(), p_.vz.data(),
+                p_.gvx.data(), p_.gvy.data(), p_.gvz.data(),
+                vol_.data(), rho, pover_.data(), p_.mu_pa_s.data(), kind_.data(),
+                p_.grad_rho_x.data(), p_.grad_rho_y.data(), p_.grad_rho_z.data(),
+                domain_.period(0), domain_.period(1), domain_.period(2),
+                domain_.inv_period(0), domain_.inv_period(1), domain_.inv_period(2),
+                kernel_.inv_h, -5.0 * kernel_.alpha * kernel_.inv_h * kernel_.inv_h,
+                0.01 * s_.h_m * s_.h_m,  // Morris et al. (1997): keeps 1/(r² + η²) finite
+                visc_norm_, s_.density_diffusion * s_.h_m * s_.sound_speed_m_per_s, !s_.membrane_wall_pairs};
+  // The δ-SPH term of this evaluation uses ∇ρ from the previous one (the new one is written to a
+  // second buffer, then swapped in): one pass over the pairs instead of two. ∇ρ is a smooth field
+  // that changes by O(dt) between evaluations; a linear field stays exact (still zero diffusion)
+  // and the pair term stays antisymmetric, so mass is conserved. Starts from ∇ρ = 0 (ρ = ρ0).
+  next_grx_.resize(n), next_gry_.resize(n), next_grz_.resize(n);
+  const Vec3 g = body_factor_ * s_.body_accel_m_per_s2;
+#pragma omp parallel for schedule(dynamic, 64)
+  for (std::size_t i = 0; i < n; ++i) {
+    if (p_.phase[i] == Phase::Wall) {
+      next_grx_[i] = next_gry_[i] = next_grz_[i] = 0.0;
+      continue;
+    }
+    const PairRates::Out o = diffuse ? pr_.operator()<true>(i) : pr_.operator()<false>(i);
+    const double inv_mi = 1.0 / m[i];
+    p_.ax[i] = o.ax + g.x() + p_.fx_ext[i] * inv_mi;
+    p_.ay[i] = o.ay + g.y() + p_.fy_ext[i] * inv_mi;
+    p_.az[i] = o.az + g.z() + p_.fz_ext[i] * inv_mi;
+    p_.drho_dt[i] = o.drho_dt;
+    next_grx_[i] = o.gx, next_gry_[i] = o.gy, next_grz_[i] = o.gz;
+  }
+  p_.grad_rho_x.swap(next_grx_), p_.grad_rho_y.swap(next_gry_), p_.grad_rho_z.swap(next_grz_);
 }
 
 void FluidSolver::integrate(double dt, PhaseMask phases) {

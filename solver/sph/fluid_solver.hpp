@@ -12,6 +12,7 @@
 // membrane starts at ρ0 exactly (no spurious initial pressure, DESIGN §4 trap), and the
 // membrane particles, which do not sit on the lattice, need no kernel-deficiency correction.
 #include <array>
+#include <cstdint>
 #include <functional>
 #include <string>
 
@@ -128,10 +129,11 @@ class FluidSolver {
   NeighbourList nl_;
   double body_factor_ = 1.0;
   double visc_norm_ = 1.0;
-  // Kernel-corrected ∇ρ_i = B_i⁻¹ Σ_j V_j (ρ_j − ρ_i) ∇_iW_ij, B_i = Σ_j V_j (x_j − x_i) ⊗ ∇_iW_ij
-  // (Randles & Libersky 1996; exact for a linear field on any packing), for the δ-SPH term.
-  std::vector<std::array<double, 3>> grad_rho_;
-  void compute_density_gradient();
+  // Work arrays of compute_rates: per-particle factors of the pair terms, and the buffer the
+  // new ∇ρ is written to (Particles::grad_rho_* holds the one read).
+  std::vector<double> vol_, pover_;
+  std::vector<std::int32_t> kind_;
+  std::vector<double> next_grx_, next_gry_, next_grz_;
   std::vector<double> wall_dist_;  // |sdf|: depth of walls (fixed), distance of fluid (per step)
   bool wall_depth_valid_ = false;  // wall entries of wall_dist_ match the current particle order
 };

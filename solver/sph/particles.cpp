@@ -10,7 +10,8 @@ std::uint32_t Particles::add(const Vec3& pos, const Vec3& vel, double mass, doub
   phase.push_back(ph);
   id.push_back(new_id);
   index_of_id.push_back(new_id);
-  for (auto* v : {&ax, &ay, &az, &drho_dt, &fx_ext, &fy_ext, &fz_ext}) v->push_back(0.0);
+  for (auto* v : {&ax, &ay, &az, &drho_dt, &fx_ext, &fy_ext, &fz_ext, &grad_rho_x, &grad_rho_y, &grad_rho_z})
+    v->push_back(0.0);
   gvx.push_back(vel.x()), gvy.push_back(vel.y()), gvz.push_back(vel.z());
   return new_id;
 }
@@ -27,7 +28,7 @@ void apply(std::vector<T>& v, const std::vector<std::uint32_t>& order, std::vect
 void Particles::permute(const std::vector<std::uint32_t>& order) {
   std::vector<double> tmp;
   for (auto* v : {&x, &y, &z, &vx, &vy, &vz, &mass_kg, &rho_kg_per_m3, &p_pa, &mu_pa_s, &ax, &ay, &az, &drho_dt,
-                  &fx_ext, &fy_ext, &fz_ext, &gvx, &gvy, &gvz})
+                  &fx_ext, &fy_ext, &fz_ext, &gvx, &gvy, &gvz, &grad_rho_x, &grad_rho_y, &grad_rho_z})
     apply(*v, order, tmp);
   std::vector<Phase> tp;
   apply(phase, order, tp);

@@ -32,6 +32,9 @@ struct Particles {
   std::vector<double> drho_dt;             // continuity rate [kg/m³/s]
   std::vector<double> fx_ext, fy_ext, fz_ext;  // extra force per particle [N], added to m·a (coupler)
   std::vector<double> gvx, gvy, gvz;       // velocity seen by the viscous term (walls: Adami ghost velocity)
+  // Kernel-corrected density gradient of the last rate evaluation [kg/m⁴], read by the next
+  // one's δ-SPH term (FluidSolver::compute_rates); kept here so a re-sort carries it along.
+  std::vector<double> grad_rho_x, grad_rho_y, grad_rho_z;
 
   std::size_t size() const { return x.size(); }
   // Appends a particle; returns its id.

@@ -232,11 +232,16 @@ TEST(SphSolver, DensityDiffusionIgnoresLinearFieldsAndDampsABump) {
           p.add(r, Vec3::Zero(), rho0 * d * d * d, rho, 1e-3, Phase::Plasma);
         }
     FluidSolver f(dom, std::move(p), set);
+    // The δ-SPH term reads ∇ρ from the previous evaluation (compute_rates); the first one
+    // starts from ∇ρ = 0, so only the second sees the field's gradient.
     f.compute_rates();
-    return f;
+    const double first = f.particles().drho_dt[f.particles().index_of_id[n * n * n / 2 + n * n / 2 + n / 2]];
+    f.compute_rates();
+    return std::make_pair(std::move(f), first);
   };
   {
-    const FluidSolver f = solve(false);
+    const auto [f, first] = solve(false);
+    EXPECT_GT(std::abs(first), 1e-3 * scale);  // without the gradient the linear field diffuses
     const auto& q = f.particles();
     double worst = 0;
     for (std::size_t i = 0; i < q.size(); ++i) {
@@ -247,7 +252,7 @@ TEST(SphSolver, DensityDiffusionIgnoresLinearFieldsAndDampsABump) {
     EXPECT_LT(worst, 1e-9 * scale);
   }
   {
-    const FluidSolver f = solve(true);
+    const auto [f, first] = solve(true);
     const auto& q = f.particles();
     double sum = 0, sum_abs = 0, centre = 0;
     for (std::size_t i = 0; i < q.size(); ++i) {
