@@ -1,7 +1,9 @@
 // pcrit flow: the scene's funnel without a cell, driven by ΔP, run to steady state (SPH).
 #include <cstdio>
+#include <memory>
 
 #include "apps/cli_common.hpp"
+#include "solver/common/errors.hpp"
 #include "solver/scene/scene_fields.hpp"
 #include "solver/sph/flow_runner.hpp"
 
@@ -36,16 +38,19 @@ Command register_flow(CLI::App& app) {
             validate_scene(*scene);
             sph::FlowSetup setup = sph::make_funnel_flow(*scene);
             opt->show_progress = true;
-            const sph::FlowResult r = sph::run_steady_flow(setup, *opt, scene->fluid.mach_max);
+            // The history is written as the run goes (closed on any exit), so a run stopped by
+            // a numerical failure or Ctrl-C keeps the rows it made.
+            std::unique_ptr<std::FILE, int (*)(std::FILE*)> history(nullptr, &std::fclose);
             if (!history_path->empty()) {
-              std::FILE* f = std::fopen(history_path->c_str(), "w");
-              if (!f) throw std::runtime_error("cannot write --history file " + *history_path);
-              std::fprintf(f, "t_s,flow_rate_m3_per_s,max_velocity_m_per_s\n");
-              for (std::size_t k = 0; k < r.history_t_s.size(); ++k)
-                std::fprintf(f, "%.6e,%.6e,%.6e\n", r.history_t_s[k], r.history_flow_rate_m3_per_s[k],
-                             r.history_max_velocity_m_per_s[k]);
-              std::fclose(f);
+              history.reset(std::fopen(history_path->c_str(), "w"));
+              if (!history) throw pcrit::InputError("cannot write --history file " + *history_path);
+              std::fprintf(history.get(), "t_s,flow_rate_m3_per_s,max_velocity_m_per_s\n");
+              opt->on_sample = [f = history.get()](double t, double q, double umax) {
+                std::fprintf(f, "%.6e,%.6e,%.6e\n", t, q, umax);
+              };
             }
+            const sph::FlowResult r = sph::run_steady_flow(setup, *opt, scene->fluid.mach_max);
+            history.reset();
             std::printf("funnel flow, ΔP = %g Pa, d = %.4f µm: %s after %ld steps (t = %.3g s)\n", scene->dp_pa,
                         scene->spacing_m() * 1e6, r.steady ? "steady" : "NOT steady", r.steps, r.time_s);
             std::printf("  flow rate          %.5g ± %.2g m³/s (hydraulic resistance %.5g Pa·s/m³; mean over the last %.3g s, "

@@ -128,6 +128,7 @@ FlowResult run_steady_flow(FlowSetup& setup, const FlowRunOptions& opt, double m
     r.history_t_s.push_back(t);
     r.history_flow_rate_m3_per_s.push_back(q);
     r.history_max_velocity_m_per_s.push_back(umax);
+    if (opt.on_sample) opt.on_sample(t, q, umax);
     r.peak_speed_m_per_s = std::max(r.peak_speed_m_per_s, umax);
     throw_if_interrupted();
     if (cur.start >= 0) {  // at least two windows; the fraction restarts with each new one

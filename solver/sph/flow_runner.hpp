@@ -16,6 +16,7 @@
 // Section flow rates: Q(x_k) = Σ_i V_i u_x,i G(x_i − x_k), G a normalised 1D Gaussian of width
 // σ = h along x: the flux through x = x_k, smoothed over a few h (exact for a uniform Q),
 // averaged over the same window.
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -34,6 +35,10 @@ struct FlowRunOptions {
   int sample_every = 10;
   int sections = 8;
   bool show_progress = false;    // progress line on stderr (Progress)
+  // Called at every sample with (t [s], Q̄ [m³/s], max |v| [m/s]), before the run can stop on
+  // an interrupt: `pcrit flow --history` streams its file from here, so the rows of a run that
+  // ends in a numerical failure (exit 3) or Ctrl-C are kept.
+  std::function<void(double, double, double)> on_sample;
   double ramp_fraction = 0.2;  // body-force ramp length as a fraction of τ (smooth, (1 − cos)/2)
 };
 
