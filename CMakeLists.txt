@@ -36,13 +36,13 @@ if(PCRIT_WITH_MPI)
 endif()
 
 # Code version: part of every cache key, so a changed solver never reuses old results.
-execute_process(COMMAND git describe --always --dirty --abbrev=12
-  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} OUTPUT_VARIABLE PCRIT_GIT_VERSION
-  OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT PCRIT_GIT_VERSION)
-  set(PCRIT_GIT_VERSION "unknown")
-endif()
-configure_file(solver/common/version.hpp.in ${CMAKE_BINARY_DIR}/generated/pcrit_version.hpp @ONLY)
+# Recomputed at every build (cmake/code_version.cmake), not only when cmake configures.
+add_custom_target(pcrit_version
+  COMMAND ${CMAKE_COMMAND} -DSRC=${CMAKE_SOURCE_DIR} -DIN=${CMAKE_SOURCE_DIR}/solver/common/version.hpp.in
+          -DOUT=${CMAKE_BINARY_DIR}/generated/pcrit_version.hpp -DPROJECT_VERSION=${PROJECT_VERSION}
+          -P ${CMAKE_SOURCE_DIR}/cmake/code_version.cmake
+  BYPRODUCTS ${CMAKE_BINARY_DIR}/generated/pcrit_version.hpp
+  COMMENT "Code version (git describe + source hash)")
 
 enable_testing()
 add_subdirectory(solver)
