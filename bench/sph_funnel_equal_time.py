@@ -17,7 +17,7 @@ import re
 import statistics
 import sys
 
-INTERVALS = [(0.03, 0.06), (0.06, 0.109)]
+INTERVALS = [(0.03, 0.06), (0.06, 0.105)]
 
 
 def main(folders):
