@@ -125,9 +125,6 @@ FlowResult run_steady_flow(FlowSetup& setup, const FlowRunOptions& opt, double m
       tau = relaxation_time();
     }
     const double q = mean_flux(s, L);
-    r.history_t_s.push_back(t);
-    r.history_flow_rate_m3_per_s.push_back(q);
-    r.history_max_velocity_m_per_s.push_back(umax);
     if (opt.on_sample) opt.on_sample(t, q, umax);
     r.peak_speed_m_per_s = std::max(r.peak_speed_m_per_s, umax);
     throw_if_interrupted();

@@ -51,7 +51,6 @@ struct FlowResult {
   double flow_rate_fluctuation = 0;       // r.m.s. of Q̄(t) about the mean over the window, relative
   double window_s = 0;                    // length of the final window
   int windows = 0;                        // windows run (the last two agreed when steady)
-  std::vector<double> history_t_s, history_flow_rate_m3_per_s, history_max_velocity_m_per_s;  // every sample
   std::vector<double> section_x_m, section_flow_rates_m3_per_s;
   double max_velocity_m_per_s = 0;        // largest particle speed, averaged over the final window
   double peak_speed_m_per_s = 0;          // largest particle speed seen at any sample of the run
