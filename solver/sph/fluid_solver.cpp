@@ -96,6 +96,10 @@ void FluidSolver::extrapolate_walls() {
   const double* __restrict y = p_.y.data();
   const double* __restrict z = p_.z.data();
   const double* __restrict rho = p_.rho_kg_per_m3.data();
+  const double* __restrict pr = p_.p_pa.data();  // read for fluid j only; walls' entries written below
+  const double* __restrict vx = p_.vx.data();
+  const double* __restrict vy = p_.vy.data();
+  const double* __restrict vz = p_.vz.data();
   const bool extrapolate = static_cast<bool>(s_.wall_sdf) && s_.wall_velocity != WallVelocity::Adami;
   const bool quadratic = extrapolate && s_.wall_velocity == WallVelocity::Quadratic;
   if (extrapolate) {
@@ -118,10 +122,6 @@ void FluidSolver::extrapolate_walls() {
     // Moments for the fit u(s) = α s + β s² of the fluid velocity (relative to the wall's)
     // against the fluid's distance s from the wall.
     double s1 = 0, s2 = 0, s3 = 0, s4 = 0, bx1 = 0, by1 = 0, bz1 = 0, bx2 = 0, by2 = 0, bz2 = 0;
-    const double* __restrict pr = p_.p_pa.data();
-    const double* __restrict vx = p_.vx.data();
-    const double* __restrict vy = p_.vy.data();
-    const double* __restrict vz = p_.vz.data();
     const double vxi = vx[i], vyi = vy[i], vzi = vz[i];
     for (std::uint32_t k = off[i]; k < off[i + 1]; ++k) {
       const std::uint32_t j = nb[k];  // non-wall by construction of the list
