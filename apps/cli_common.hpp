@@ -56,6 +56,8 @@ struct CriticalCliOptions {
   CoupledEvaluatorOptions coupled;
   QuasiStaticEvaluatorOptions quasi_static;
   double dp_guess_pa = 0;
+  std::string dp_guess_table;  // surrogate table giving each scene's first pressure (× dp_guess_scale)
+  double dp_guess_scale = 1.0;
   bool no_cache = false;
   bool with_run_options = true;  // the coupled run's options (and its wall rule) are on the command line
 };

@@ -1,5 +1,8 @@
 // Options of the ΔP_c bisection shared by critical and sweep.
+#include <cstdio>
+
 #include "apps/cli_common.hpp"
+#include "calibration/first_guess.hpp"
 #include "solver/common/errors.hpp"
 
 namespace pcrit::cli {
@@ -12,8 +15,18 @@ void add_critical_options(CLI::App* sub, CriticalCliOptions& c) {
       ->check(CLI::IsMember({"sph", "quasi-static"}))->capture_default_str()->group(g);
   sub->add_option("--tol", c.critical.bisection.rel_tol, "relative width of the final bracket (hi − lo)/mid [1]")
       ->check(CLI::Range(1e-4, 0.5))->capture_default_str()->group(g);
-  sub->add_option("--dp-guess-pa", c.dp_guess_pa, "first pressure tried [Pa] (default: 3.56 G_s/R0, DESIGN §3)")
+  auto* guess = sub->add_option("--dp-guess-pa", c.dp_guess_pa, "first pressure tried [Pa] (default: 3.56 G_s/R0, DESIGN §3)")
       ->check(CLI::Range(1e-3, 1e4))->group(g);
+  auto* table = sub->add_option("--dp-guess-table", c.dp_guess_table,
+                                "first pressure tried: --dp-guess-scale × this surrogate table's ΔP_c at each scene "
+                                "(e.g. the quasi-static table for an SPH sweep)")
+                    ->check(CLI::ExistingFile)->excludes(guess)->group(g);
+  sub->add_option("--dp-guess-scale", c.dp_guess_scale, "factor on --dp-guess-table's ΔP_c [1]")
+      ->check(CLI::Range(0.01, 100.0))->capture_default_str()->needs(table)->group(g);
+  sub->add_option("--expand-factor", c.critical.bisection.expand_factor,
+                  "factor by which the bracket grows from the first pressure until one run blocks and one passes "
+                  "(small when the first guess is good) [1]")
+      ->check(CLI::Range(1.05, 10.0))->capture_default_str()->group(g);
   sub->add_option("--dp-min-pa", c.critical.bisection.min_dp_pa, "lowest pressure the bracket may expand to [Pa]")
       ->check(CLI::Range(1e-4, 1e4))->capture_default_str()->group(g);
   sub->add_option("--dp-max-pa", c.critical.bisection.max_dp_pa, "highest pressure the bracket may expand to [Pa]")
@@ -53,6 +66,10 @@ void finish_critical_options(CriticalCliOptions& c) {
     c.critical.initial_from_scaling = false;
     c.critical.bisection.initial_dp_pa = c.dp_guess_pa;
   }
+  if (!c.dp_guess_table.empty())
+    c.critical.initial_guess_pa = calib::first_guess_from_table(
+        calib::load_surrogate_table(c.dp_guess_table), c.dp_guess_scale,
+        [](const std::string& m) { std::fprintf(stderr, "pcrit: warning: %s\n", m.c_str()); });
   c.critical.use_cache = !c.no_cache;
   // One membrane–wall rule for both forward models: where the run options are on the command
   // line (critical, sweep), the push takes theirs.

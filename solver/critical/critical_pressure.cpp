@@ -18,7 +18,10 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 BisectionOptions effective_bisection(const Scene& scene, const CriticalOptions& o) {
   BisectionOptions b = o.bisection;
   // Quasi-static scaling ΔP_c = (G_s/R0) F with F = 3.56 at the paper's point (DESIGN §3).
-  if (o.initial_from_scaling) b.initial_dp_pa = 3.56 * scene.membrane.gs_n_per_m / scene.membrane.shape.r0_m;
+  if (o.initial_guess_pa)
+    b.initial_dp_pa = o.initial_guess_pa(scene);
+  else if (o.initial_from_scaling)
+    b.initial_dp_pa = 3.56 * scene.membrane.gs_n_per_m / scene.membrane.shape.r0_m;
   return b;
 }
 
@@ -39,7 +42,7 @@ std::string critical_key(const std::string& eval_key, const BisectionOptions& b,
 std::string evaluation_key(const Scene& scene, const nlohmann::json& run_options, std::string* inputs_json) {
   nlohmann::json s = scene_to_json(scene);
   s.erase("dp-pa");  // the pressure is the bisection's variable, stored per evaluation
-  const nlohmann::json j = {{"scene", s}, {"run", run_options}, {"code_version", kCodeVersion}};
+  const nlohmann::json j = {{"scene", s}, {"run", run_options}, {"code_version", kSourceHash}};
   const std::string text = j.dump();
   if (inputs_json) *inputs_json = text;
   return fnv1a_hex(text);

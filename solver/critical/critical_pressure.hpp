@@ -24,6 +24,9 @@ struct EvaluatorFactory {
 struct CriticalOptions {
   BisectionOptions bisection;
   bool initial_from_scaling = true;  // first guess 3.56 G_s/R0 (DESIGN §3 scaling) unless set
+  // Per-scene first guess [Pa] (e.g. read off a table, calibration/first_guess.hpp); when set it
+  // replaces both the scaling and bisection.initial_dp_pa.
+  std::function<double(const Scene&)> initial_guess_pa;
   std::string db_path;               // "" = no cache
   bool use_cache = true;             // --no-cache: run everything again (still stores results)
 };

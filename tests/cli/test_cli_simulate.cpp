@@ -92,6 +92,24 @@ TEST(SweepCli, QuasiStaticSweepWritesASurrogateTable) {
   r = run_pcrit(base);
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_EQ(r.output.find("converged\n"), std::string::npos) << "a point was recomputed: " << r.output;
+  // The table as each point's first guess: the first pressure tried is 0.9 × its ΔP_c there.
+  r = run_pcrit("critical --config " + source_path("data/scenes/wu2015.toml") +
+                " --d-over-r0 0.3 --method quasi-static --dp-step-pa 2 --tol 0.05 --t-um 3.0 --w-um 2.7 --kappa-j "
+                "2e-19 --dp-guess-table " + dir + "qs_table.csv --dp-guess-scale 0.9 --expand-factor 1.2 --json " + dir +
+                "qs_guess.json");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::ifstream guess(dir + "qs_guess.json");
+  std::string gtext((std::istreambuf_iterator<char>(guess)), std::istreambuf_iterator<char>());
+  const auto first = gtext.find("\"dp_pa\":");
+  ASSERT_NE(first, std::string::npos) << gtext;
+  EXPECT_NEAR(std::stod(gtext.substr(first + 8)) / (0.9 * dp_sweep), 1.0, 1e-5) << gtext;
+  // A guess needs a table, and a fixed guess and a table exclude each other.
+  for (const std::string& bad : std::vector<std::string>{" --dp-guess-scale 0.5", " --dp-guess-pa 5 --dp-guess-table " + dir + "qs_table.csv",
+                                " --dp-guess-table /nonexistent.csv", " --expand-factor 1"}) {
+    r = run_pcrit("critical" + kCoarse + bad);
+    EXPECT_EQ(r.exit_code, 2) << bad << ": " << r.output;
+    EXPECT_NE(r.output.find(bad.substr(1, bad.find(' ', 1) - 1)), std::string::npos) << bad << ": " << r.output;
+  }
   // One axis only: not a full (T, w, κ̂) grid.
   r = run_pcrit("sweep --config " + source_path("data/scenes/wu2015.toml") +
                 " --d-over-r0 0.3 --method quasi-static --dp-step-pa 2 --tol 0.05 --db " + dir +

@@ -188,3 +188,24 @@ TEST(SurrogateTable, BuiltFromPhysicalSamplesInDimensionlessForm) {
   samples.pop_back();
   EXPECT_THROW(make_surrogate_table(samples, kR0, {}), InputError);
 }
+
+#include "calibration/first_guess.hpp"
+
+TEST(FirstGuess, IsTheScaledTableValueAndWarnsOutside) {
+  const SurrogateTable t = make_standin_table();
+  const SurrogateModel m(t, kR0);
+  std::vector<std::string> warnings;
+  const auto guess = first_guess_from_table(t, 0.6, [&](const std::string& s) { warnings.push_back(s); });
+  Scene s;
+  s.membrane.shape.r0_m = kR0;
+  s.geometry.t_m = 3.2e-6;
+  s.geometry.w_m = 2.2e-6;
+  s.membrane.gs_n_per_m = 5e-6;
+  s.membrane.kappa_j = 2e-19;
+  EXPECT_NEAR(guess(s), 0.6 * m.predict({3.2e-6, 2.2e-6, 5e-6, 2e-19}).dp_c_pa, 1e-12);
+  EXPECT_TRUE(warnings.empty());
+  s.geometry.t_m = 4.78e-6;  // beyond the table: the nearest table point, with a warning
+  EXPECT_NEAR(guess(s), 0.6 * m.predict({4.0e-6, 2.2e-6, 5e-6, 2e-19}).dp_c_pa, 1e-12);
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_NE(warnings[0].find("first guess"), std::string::npos) << warnings[0];
+}

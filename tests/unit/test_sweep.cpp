@@ -96,6 +96,26 @@ TEST(CriticalPressure, DoublingModuliDoublesTheStandin) {
   EXPECT_NEAR(rb / ra, 2.0, 0.02);
 }
 
+TEST(CriticalPressure, AGoodPerSceneGuessWithASmallExpansionSavesRuns) {
+  // The first run is at the scene's own guess, and a guess 10 % above ΔP_c with a 1.25 × bracket
+  // needs fewer runs than the scaling guess with the default 2 × one, at the same tolerance.
+  const Scene s;
+  CriticalOptions cold;
+  cold.bisection.rel_tol = 0.1;
+  Counter n_cold;
+  const CriticalResult a = critical_pressure(s, cold, standin_factory(n_cold));
+  CriticalOptions warm = cold;
+  warm.bisection.expand_factor = 1.25;
+  warm.initial_guess_pa = [](const Scene& x) { return 1.1 * standin_dp_c(x); };
+  Counter n_warm;
+  const CriticalResult b = critical_pressure(s, warm, standin_factory(n_warm));
+  ASSERT_TRUE(a.converged && b.converged);
+  EXPECT_DOUBLE_EQ(b.evaluations.front().dp_pa, 1.1 * standin_dp_c(s));
+  EXPECT_NEAR(b.dp_c_pa, standin_dp_c(s), 0.05 * standin_dp_c(s));
+  EXPECT_LT(n_warm.runs, n_cold.runs) << n_warm.runs << " vs " << n_cold.runs;
+  EXPECT_LE(n_warm.runs, 4);
+}
+
 TEST(Sweep, ResumesAfterInterruptionWithoutRecomputing) {
   const std::string db = temp_db("sweep_resume.db");
   const auto points = expand_grid(Scene{}, parse_grid("t_um=3.0,3.6 w_um=1.8:3.0:0.6"));
