@@ -1,4 +1,5 @@
 // pcrit sweep: ΔP_c over a grid of scenes, stored in SQLite and resumable.
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <ctime>
@@ -123,15 +124,31 @@ Command register_sweep(CLI::App& app) {
                   header = true;
                 }
                 for (const auto& [k, v] : r.point.coordinates) std::fprintf(csv, "%.6g,", v);
+                std::string status = r.status;  // a failure's message may hold commas
+                std::replace(status.begin(), status.end(), ',', ';');
                 std::fprintf(csv, "%.6g,%.6g,%.6g,%d,%s,%d,%.3f\n", r.dp_c_pa, r.lo_pa, r.hi_pa, r.converged ? 1 : 0,
-                             r.status.c_str(), r.evaluations, r.wall_s);
+                             status.c_str(), r.evaluations, r.wall_s);
               }
             }
             if (csv) std::fclose(csv);
-            if (!table_path->empty()) write_table(*table_path, *scene, *opts, results, command_line());
             const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
             write_json(*json_path, {{"points", out}, {"wall_s", wall}, {"run_options", factory.run_options}});
             std::printf("%zu points, %.1f s\n", results.size(), wall);
+            // Points whose runs blew up: every other point ran and is in the CSV/JSON, but the sweep
+            // is not a result (exit 3), and no table is made from it.
+            std::string failed;
+            int n_failed = 0;
+            for (const auto& r : results)
+              if (r.status.rfind("numerical_failure", 0) == 0) {
+                ++n_failed;
+                for (const auto& [k, v] : r.point.coordinates) failed += k + "=" + std::to_string(v).substr(0, 6) + " ";
+                failed += "; ";
+              }
+            if (n_failed > 0)
+              throw NumericalError("sweep_points_failed", n_failed,
+                                   std::to_string(n_failed) + " point(s) failed (" + failed +
+                                       "see the status in --json/--csv); no table written");
+            if (!table_path->empty()) write_table(*table_path, *scene, *opts, results, command_line());
             return 0;
           }};
 }

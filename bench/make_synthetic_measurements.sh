@@ -15,7 +15,7 @@ N=25
   echo "# SYNTHETIC example data (not measurements): surrogate $TABLE,"
   echo "# kappa = 2e-19 J, groups name:G_s [N/m] $CELL_GROUPS (Suresh et al. 2005 as quoted in DESIGN §6),"
   echo "# T uniform in [2.6, 4.0] um, w uniform in [1.7, 3.2] um, sigma = 5 % of the true dp_c, Gaussian noise, awk srand(2026)."
-  echo "# made by: bench/make_synthetic_measurements.sh on 2026-12-13"
+  echo "# made by: bench/make_synthetic_measurements.sh on $(date -u +%F)"
   echo "t_um,w_um,dp_c_pa,sigma_pa,group,source"
   awk -v n=$N -v groups="$CELL_GROUPS" 'BEGIN { srand(2026); ng = split(groups, g, " ");
     for (k = 1; k <= ng; ++k) { split(g[k], p, ":");

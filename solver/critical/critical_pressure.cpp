@@ -111,7 +111,20 @@ std::vector<SweepPointResult> run_sweep(const std::vector<GridPoint>& points, co
       r.from_store = true;
     } else {
       const auto t0 = std::chrono::steady_clock::now();
-      const CriticalResult c = critical_pressure(p.scene, options, factory, on_evaluation);
+      CriticalResult c;
+      try {
+        c = critical_pressure(p.scene, options, factory, [&](const Evaluation& ev, const CriticalResult& so_far) {
+          c.lo_pa = so_far.lo_pa;
+          c.hi_pa = so_far.hi_pa;
+          c.evaluations.push_back(ev);
+          if (on_evaluation) on_evaluation(ev, so_far);
+        });
+      } catch (const NumericalError& e) {
+        // A run that blew up ends its point, not the sweep: the other points still run, and the
+        // failure is stored (with the bracket reached) so that a resumed sweep does not repeat it.
+        c.converged = false;
+        c.status = std::string("numerical_failure (") + e.what() + ")";
+      }
       r.wall_s = seconds_since(t0);
       r.dp_c_pa = c.dp_c_pa;
       r.lo_pa = c.lo_pa;

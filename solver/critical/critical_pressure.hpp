@@ -51,7 +51,9 @@ struct SweepPointResult {
 
 // Runs critical_pressure over every point, storing each finished point in the database at
 // `options.db_path` (required); points already stored are not recomputed, and within an
-// unfinished point the cached evaluations are reused, so an interrupted sweep resumes.
+// unfinished point the cached evaluations are reused, so an interrupted sweep resumes. A point
+// whose run trips a stability guard (NumericalError) gets status "numerical_failure (…)", the
+// bracket reached so far, and is stored like any other; the sweep goes on with the next point.
 std::vector<SweepPointResult> run_sweep(const std::vector<GridPoint>& points, const CriticalOptions& options,
                                         const EvaluatorFactory& factory,
                                         const std::function<void(const SweepPointResult&, int index, int total)>&

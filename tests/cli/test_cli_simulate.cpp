@@ -46,6 +46,22 @@ TEST(CriticalCli, BadBisectionOptionsExitTwo) {
   EXPECT_NE(r.output.find("--dp-min-pa"), std::string::npos) << r.output;
 }
 
+TEST(SweepCli, APointThatBlowsUpExitsThreeAfterTheOthers) {
+  // Every run trips the edge-ratio guard: each point is reported as a numerical failure in the
+  // CSV, the sweep still visits all, and it exits 3 naming them instead of writing a table.
+  const std::string dir = ::testing::TempDir();
+  std::remove((dir + "fail.db").c_str());
+  const CliResult r = run_pcrit("sweep" + kCoarse + " --t-max-s 0.01 --max-edge-ratio 1.0001 --grid \"t_um=3.0,3.6 w_um=2.4,3.0 kappa_j=2e-19,4e-19\" --db " +
+                                dir + "fail.db --csv " + dir + "fail.csv --surrogate-table " + dir + "fail_table.csv");
+  EXPECT_EQ(r.exit_code, 3) << r.output;
+  EXPECT_NE(r.output.find("8 point(s) failed"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("[8/8]"), std::string::npos) << r.output;
+  std::ifstream csv(dir + "fail.csv");
+  std::string text((std::istreambuf_iterator<char>(csv)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("numerical_failure (numerical failure: guard 'membrane_stretch'"), std::string::npos) << text;
+  EXPECT_FALSE(std::ifstream(dir + "fail_table.csv").good());
+}
+
 TEST(SweepCli, GridAndDatabaseAreChecked) {
   CliResult r = run_pcrit("sweep" + kCoarse + " --grid \"w_um=1.8:3.0\" --db " + ::testing::TempDir() + "s.db");
   EXPECT_EQ(r.exit_code, 2) << r.output;

@@ -152,6 +152,54 @@ TEST(Sweep, ResumesAfterInterruptionWithoutRecomputing) {
   EXPECT_EQ(third.runs, 0);
 }
 
+TEST(Sweep, APointThatBlowsUpIsStoredAndTheOthersStillRun) {
+  // Stand-in whose runs at the narrowest w trip a guard above 0.9 ΔP_c (as a coarse membrane
+  // tears in a tight pore): that point ends "numerical_failure (…)" with the bracket reached,
+  // the next points still converge, and a rerun repeats none of it.
+  class Eval : public OutcomeEvaluator {
+   public:
+    Eval(double c, bool fragile, int& runs) : c_(c), fragile_(fragile), runs_(runs) {}
+    Evaluation evaluate(double dp, double) override {
+      ++runs_;
+      if (fragile_ && dp > 0.9 * c_) throw NumericalError("membrane_stretch", 42, "edge too long");
+      Evaluation e;
+      e.outcome = dp > c_ ? Outcome::Passed : Outcome::Blocked;
+      return e;
+    }
+
+   private:
+    double c_;
+    bool fragile_;
+    int& runs_;
+  };
+  int runs = 0;
+  EvaluatorFactory f;
+  f.make = [&runs](const Scene& s) {
+    return std::make_unique<Eval>(standin_dp_c(s), s.geometry.w_m < 2.0e-6, runs);
+  };
+  f.run_options = {{"model", "fragile-standin"}};
+  CriticalOptions o;
+  o.db_path = temp_db("sweep_fragile.db");
+  o.initial_guess_pa = [](const Scene& s) { return 0.5 * standin_dp_c(s); };
+  const auto points = expand_grid(Scene{}, parse_grid("w_um=1.8,2.4,3.0"));
+  const auto r = run_sweep(points, o, f);
+  ASSERT_EQ(r.size(), 3u);
+  EXPECT_EQ(r[0].status.rfind("numerical_failure (", 0), 0u) << r[0].status;
+  EXPECT_NE(r[0].status.find("membrane_stretch"), std::string::npos) << r[0].status;
+  EXPECT_FALSE(r[0].converged);
+  EXPECT_GT(r[0].lo_pa, 0.0);  // the blocked runs below the failure are kept
+  EXPECT_LT(r[0].lo_pa, 0.9 * standin_dp_c(points[0].scene));
+  for (int i : {1, 2}) {
+    EXPECT_TRUE(r[i].converged) << r[i].status;
+    EXPECT_NEAR(r[i].dp_c_pa, standin_dp_c(points[i].scene), 0.02 * standin_dp_c(points[i].scene));
+  }
+  const int first = runs;
+  const auto again = run_sweep(points, o, f);
+  EXPECT_EQ(runs, first);
+  EXPECT_TRUE(again[0].from_store);
+  EXPECT_EQ(again[0].status, r[0].status);
+}
+
 TEST(CriticalPressure, NoCacheRunsAgain) {
   const std::string db = temp_db("nocache.db");
   CriticalOptions o;
