@@ -1,6 +1,6 @@
 set terminal pngcairo size 900,650 enhanced font 'Sans,11'
 set output 'docs/img/calibration_design_quasi_static.png'
-set cbrange [6.00702:6.95807]
+set cbrange [5.82762:6.95399]
 set key bottom right opaque
 set view map
 set pm3d map
@@ -11,7 +11,7 @@ set cblabel 'separation S'
 set title 'Separation of G_s = 5.3 vs 16 µN/m (CV 0.1, step 0.3 Pa); grey: stiff μ+2σ > 30 Pa'
 set xrange [2.6:4]
 set yrange [1.7:3.2]
-splot 'docs/img/calibration_design_quasi_static.png.dat' using 1:2:($4 > 0 ? $3 : 1/0) with pm3d notitle, '' using 1:2:($4 > 0 ? 1/0 : 6.00702) with points pt 5 ps 0.5 lc rgb 'grey' notitle, '-' using 1:2:3 with points pt 3 ps 3 lw 3 lc rgb 'black' title 'optimum'
-3.87132 2.53135 6.95881
+splot 'docs/img/calibration_design_quasi_static.png.dat' using 1:2:($4 > 0 ? $3 : 1/0) with pm3d notitle, '' using 1:2:($4 > 0 ? 1/0 : 5.82762) with points pt 5 ps 0.5 lc rgb 'grey' notitle, '-' using 1:2:3 with points pt 3 ps 3 lw 3 lc rgb 'black' title 'optimum'
+4 2.10587 6.95514
 e
 

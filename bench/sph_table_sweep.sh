@@ -1,0 +1,22 @@
+#!/bin/sh
+# The coupled SPH ΔP_c table at d = 0.3 R0 (issue 7; docs/results.md, "A coupled SPH ΔP_c table at
+# d = 0.3 R0"). Resumable: every run is stored in the database, so rerunning the same command after an
+# interruption repeats nothing — but only with a binary built from the same sources (the cache key
+# holds their hash): build it from the commit named in data/sweeps/README.md.
+# Usage: [PCRIT=path/to/pcrit] [DB=…] bench/sph_table_sweep.sh KAPPA_LIST TAG [extra sweep options]
+#   e.g. bench/sph_table_sweep.sh 2e-19 k2     (one process per κ slice; two fit on two cores)
+#   the whole grid, for the table, once every point is stored:
+#   bench/sph_table_sweep.sh 0.5e-19,2e-19,8e-19 all --surrogate-table data/surrogate/sph_d03.csv
+set -eu
+cd "$(dirname "$0")/.."
+PCRIT=${PCRIT:-build/pcrit}
+DB=${DB:-data/sweeps/sph_d03.sqlite}
+kappa=$1
+tag=$2
+shift 2
+mkdir -p "$(dirname "$DB")" build/sph_table
+OMP_NUM_THREADS=${OMP_NUM_THREADS:-1} OMP_WAIT_POLICY=PASSIVE "$PCRIT" sweep --config data/scenes/wu2015.toml \
+  --method sph --d-over-r0 0.3 --mu-in-pa-s 1.2e-3 --density-scale 7.5 --t-max-s 0.5 --tol 0.1 \
+  --dp-guess-table data/surrogate/quasi_static_d03.csv --dp-guess-scale 0.6 --expand-factor 1.2 \
+  --grid "kappa_j=$kappa t_um=2.6,3.3,4.0 w_um=2.4,2.8,3.2" --db "$DB" \
+  --csv build/sph_table/sph_$tag.csv --json build/sph_table/sph_$tag.json "$@"
