@@ -235,11 +235,7 @@ RunSummary CellRun::run(double t_max_factor, RunObserver* observer, bool show_pr
     ++step;
     const double u = fluid.max_speed_m_per_s();
     sum.max_velocity_m_per_s = std::max(sum.max_velocity_m_per_s, u);
-    if (u > opt_.guards.max_mach * sum.sound_speed_m_per_s)
-      throw NumericalError("mach", step,
-                           "peak particle speed " + std::to_string(u) + " m/s exceeds " +
-                               std::to_string(opt_.guards.max_mach) + " × the sound speed " +
-                               std::to_string(sum.sound_speed_m_per_s) + " m/s");
+    check_mach(step, opt_.guards, sys.funnel, p, u, sum.sound_speed_m_per_s);
   }
   sum.outcome = outcome;
   sum.t_sim_s = t;

@@ -13,6 +13,11 @@ std::string vec(const Vec3& v) {
   o << "(" << v.x() << ", " << v.y() << ", " << v.z() << ")";
   return o.str();
 }
+std::string num(double v) {  // 6 significant digits (std::to_string prints 1e-9 as 0.000000)
+  std::ostringstream o;
+  o << v;
+  return o.str();
+}
 }  // namespace
 
 MembraneErrors membrane_errors(const MembraneModel& model, const Vec3List& x) {
@@ -75,6 +80,25 @@ MembraneErrors check_guards(long step, const GuardLimits& lim, const Funnel& fun
                          "cell volume error " + std::to_string(e.volume_error) + " exceeds ±" +
                              std::to_string(lim.max_volume_error));
   return e;
+}
+
+void check_mach(long step, const GuardLimits& lim, const Funnel& funnel, const sph::Particles& p, double peak,
+                double c) {
+  if (!(peak > lim.max_mach * c)) return;
+  std::size_t fastest = 0;
+  double v2_max = -1;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.phase[i] == sph::Phase::Wall) continue;
+    const double v2 = p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i] + p.vz[i] * p.vz[i];
+    if (v2 > v2_max) v2_max = v2, fastest = i;
+  }
+  static const char* const kPhase[] = {"plasma", "cytoplasm", "membrane", "wall"};
+  const Vec3 x = p.position(fastest);
+  throw NumericalError("mach", step,
+                       std::string(kPhase[static_cast<int>(p.phase[fastest])]) + " particle id " +
+                           std::to_string(p.id[fastest]) + " at " + vec(x / kUm) + " µm (" +
+                           num(-funnel.sdf(x) / kUm) + " µm from the wall) moves at " + num(std::sqrt(v2_max)) +
+                           " m/s, above " + num(lim.max_mach) + " × the sound speed " + num(c) + " m/s");
 }
 
 }  // namespace pcrit

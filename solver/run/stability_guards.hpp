@@ -33,4 +33,11 @@ MembraneErrors check_guards(long step, const GuardLimits& limits, const Funnel& 
                             const sph::Particles& particles, const MembraneModel& model, const Vec3List& x_membrane,
                             const Vec3List& v_membrane, bool check_fluid_in_wall);
 
+// The `mach` guard: throws NumericalError if `peak_speed` exceeds max_mach × sound speed, naming
+// the fastest moving particle (id, phase, position, distance from the wall) so a blow-up can be
+// found. Called every step by the run with the speed it already computed; the search runs only
+// when the guard trips.
+void check_mach(long step, const GuardLimits& limits, const Funnel& funnel, const sph::Particles& particles,
+                double peak_speed_m_per_s, double sound_speed_m_per_s);
+
 }  // namespace pcrit

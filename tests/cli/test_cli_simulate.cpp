@@ -26,6 +26,8 @@ TEST(SimulateCli, MachGuardExitsThree) {
   const CliResult r = run_pcrit("simulate" + kCoarse + " --dp-pa 6 --t-max-s 0.01 --max-mach 1e-9");
   EXPECT_EQ(r.exit_code, 3) << r.output;
   EXPECT_NE(r.output.find("'mach'"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("particle id "), std::string::npos) << r.output;  // the fastest one, named
+  EXPECT_NE(r.output.find("from the wall"), std::string::npos) << r.output;
 }
 
 TEST(SimulateCli, BadRunOptionsExitTwo) {
