@@ -1,0 +1,31 @@
+# Markdown table of a stored SPH sweep (data/sweeps/*.sqlite): each point, its bracket, status and runs.
+# Usage: python3 bench/sph_table_report.py data/sweeps/sph_d03.sqlite
+import json, sqlite3, sys
+db = sqlite3.connect(sys.argv[1])
+keys = {k: json.loads(j) for k, j in db.execute("select key, inputs_json from keys")}
+def coords(ekey):
+    s = keys[ekey]["scene"]
+    return s["t-um"], s["w-um"], s["kappa-j"]
+evs = {}
+for k, dp, out, ts, ws in db.execute("select key, dp_pa, outcome, t_sim_s, wall_s from evaluations order by created_utc"):
+    evs.setdefault(k, []).append((dp, out, ts, ws))
+rows = []
+for ckey, inp, dpc, lo, hi, st, n, wall in db.execute("select key, inputs_json, dp_c_pa, lo_pa, hi_pa, status, evaluations, wall_s from critical order by created_utc"):
+    j = json.loads(inp); ek = j["evaluation_key"]
+    t, w, kap = coords(ek)
+    runs = " ".join("%.2f%s" % (dp, {"blocked": "b", "passed": "p", "undecided": "u"}[o]) for dp, o, ts, ws in evs.get(ek, []))
+    short = st if not st.startswith("numerical_failure") else "failed: " + st.split("guard '")[1].split("'")[0]
+    rows.append((t, w, kap, dpc, lo, hi, short, n, wall, j["initial_dp_pa"], runs))
+# in-progress points: evaluation keys with no critical row
+done = {json.loads(inp)["evaluation_key"] for (inp,) in db.execute("select inputs_json from critical")}
+print("| T [µm] | w [µm] | κ [J] | ΔP_c [Pa] | bracket [Pa] | status | runs | wall [s] | first guess [Pa] | runs (b blocked, p passed) |")
+print("|---|---|---|---|---|---|---|---|---|---|")
+for r in sorted(rows, key=lambda r: (r[2], r[0], r[1])):
+    t, w, kap, dpc, lo, hi, st, n, wall, g, runs = r
+    dps = "%.2f" % dpc if st == "converged" else "—"
+    print(f"| {t} | {w} | {kap:.1e} | {dps} | [{lo:.2f}, {hi:.2f}] | {st} | {n} | {wall:.0f} | {g:.2f} | {runs} |")
+for ek, e in evs.items():
+    if ek not in done and ek in keys:
+        t, w, kap = coords(ek)
+        runs = " ".join("%.2f%s" % (dp, o[0]) for dp, o, ts, ws in e)
+        print(f"| {t} | {w} | {kap:.1e} | (in progress) | | | {len(e)} | {sum(x[3] for x in e):.0f} | | {runs} |")
