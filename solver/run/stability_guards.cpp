@@ -94,11 +94,13 @@ void check_mach(long step, const GuardLimits& lim, const Funnel& funnel, const s
   }
   static const char* const kPhase[] = {"plasma", "cytoplasm", "membrane", "wall"};
   const Vec3 x = p.position(fastest);
+  const double s = funnel.sdf(x);  // > 0 inside the wall
   throw NumericalError("mach", step,
                        std::string(kPhase[static_cast<int>(p.phase[fastest])]) + " particle id " +
-                           std::to_string(p.id[fastest]) + " at " + vec(x / kUm) + " µm (" +
-                           num(-funnel.sdf(x) / kUm) + " µm from the wall) moves at " + num(std::sqrt(v2_max)) +
-                           " m/s, above " + num(lim.max_mach) + " × the sound speed " + num(c) + " m/s");
+                           std::to_string(p.id[fastest]) + " at " + vec(x / kUm) + " µm (" + num(std::abs(s) / kUm) +
+                           (s > 0 ? " µm inside the wall" : " µm from the wall") + ") moves at " +
+                           num(std::sqrt(v2_max)) + " m/s, above " + num(lim.max_mach) + " × the sound speed " + num(c) +
+                           " m/s");
 }
 
 }  // namespace pcrit

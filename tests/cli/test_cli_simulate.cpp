@@ -27,7 +27,8 @@ TEST(SimulateCli, MachGuardExitsThree) {
   EXPECT_EQ(r.exit_code, 3) << r.output;
   EXPECT_NE(r.output.find("'mach'"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("particle id "), std::string::npos) << r.output;  // the fastest one, named
-  EXPECT_NE(r.output.find("from the wall"), std::string::npos) << r.output;
+  EXPECT_TRUE(r.output.find("from the wall") != std::string::npos || r.output.find("inside the wall") != std::string::npos)
+      << r.output;
 }
 
 TEST(SimulateCli, BadRunOptionsExitTwo) {
