@@ -1,9 +1,9 @@
 #include "apps/cli_common.hpp"
 
 #include <fstream>
-#include <sstream>
 
 #include "solver/common/errors.hpp"
+#include "solver/common/format.hpp"
 #include "solver/scene/scene_fields.hpp"
 
 namespace pcrit::cli {
@@ -11,12 +11,6 @@ namespace pcrit::cli {
 std::string& command_line() {
   static std::string line;
   return line;
-}
-
-std::string default_number(double v) {
-  std::ostringstream o;
-  o << v;
-  return o.str();
 }
 
 void add_scene_options(CLI::App* sub, std::shared_ptr<Scene> scene) {
@@ -27,7 +21,7 @@ void add_scene_options(CLI::App* sub, std::shared_ptr<Scene> scene) {
     const double current = f.ref(*scene) / f.to_si;
     auto* opt = sub->add_option_function<double>(
                        "--" + f.key, [scene, &f](double v) { f.ref(*scene) = v * f.to_si; }, f.help)
-                    ->default_str(default_number(current))
+                    ->default_str(short_number(current))
                     ->check(CLI::Range(f.lo, f.hi))
                     ->group("Scene");
     (void)opt;

@@ -35,9 +35,6 @@ void add_json_option(CLI::App* sub, std::string& path);
 // non-configurable keys are errors (InputError naming the key and the file).
 void apply_config_file(CLI::App* sub);
 
-// A number as an option's shown default (shortest stream form: 0.1, 5e-06).
-std::string default_number(double v);
-
 // Writes `j` to `path` (no-op for an empty path). Throws InputError if it cannot.
 void write_json(const std::string& path, const nlohmann::json& j);
 

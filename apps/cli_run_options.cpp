@@ -1,5 +1,6 @@
 // Options of the coupled run shared by simulate, critical and sweep.
 #include "apps/cli_common.hpp"
+#include "solver/common/format.hpp"
 
 namespace pcrit::cli {
 
@@ -9,7 +10,7 @@ void add_wall_range_options(CLI::App* sub, MembraneWallRule& w, const std::strin
   sub->add_option_function<double>(
          "--wall-range-max-um", [&w](double v) { w.max_range_m = v * 1e-6; },
          "largest membrane–wall repulsion range [µm], whatever d")
-      ->default_str(default_number(w.max_range_m * 1e6))
+      ->default_str(short_number(w.max_range_m * 1e6))
       ->check(CLI::Range(0.01, 2.0))->group(group);
 }
 

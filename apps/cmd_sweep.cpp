@@ -13,6 +13,13 @@
 namespace pcrit::cli {
 
 namespace {
+// "t-um=3.0000 w-um=2.4000 " : a grid point in progress lines and messages.
+std::string point_label(const GridPoint& p) {
+  std::string s;
+  for (const auto& [k, v] : p.coordinates) s += k + "=" + std::to_string(v).substr(0, 6) + " ";
+  return s;
+}
+
 calib::CriticalPressureSample sample_at(const GridPoint& p, double dp_c_pa) {
   const Scene& s = p.scene;
   return {s.geometry.t_m, s.geometry.w_m, s.membrane.gs_n_per_m, s.membrane.kappa_j, dp_c_pa};
@@ -98,9 +105,7 @@ Command register_sweep(CLI::App& app) {
             nlohmann::json out = nlohmann::json::array();
             const auto results = run_sweep(points, opts->critical, factory, [&](const SweepPointResult& r, int i,
                                                                                   int n) {
-              std::string where;
-              for (const auto& [k, v] : r.point.coordinates) where += k + "=" + std::to_string(v).substr(0, 6) + " ";
-              std::fprintf(stderr, "[%d/%d] %s ΔP_c = %.4f Pa [%.4f, %.4f] %s%s\n", i + 1, n, where.c_str(), r.dp_c_pa,
+              std::fprintf(stderr, "[%d/%d] %s ΔP_c = %.4f Pa [%.4f, %.4f] %s%s\n", i + 1, n, point_label(r.point).c_str(), r.dp_c_pa,
                            r.lo_pa, r.hi_pa, r.status.c_str(), r.from_store ? " (stored)" : "");
             });
             FILE* csv = csv_path->empty() ? nullptr : std::fopen(csv_path->c_str(), "w");
@@ -141,8 +146,7 @@ Command register_sweep(CLI::App& app) {
             for (const auto& r : results)
               if (r.status.rfind("numerical_failure", 0) == 0) {
                 ++n_failed;
-                for (const auto& [k, v] : r.point.coordinates) failed += k + "=" + std::to_string(v).substr(0, 6) + " ";
-                failed += "; ";
+                failed += point_label(r.point) + "; ";
               }
             if (n_failed > 0)
               throw NumericalError("sweep_points_failed", n_failed,

@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "solver/common/errors.hpp"
+#include "solver/common/format.hpp"
 
 namespace pcrit {
 
@@ -11,11 +12,6 @@ namespace {
 std::string vec(const Vec3& v) {
   std::ostringstream o;
   o << "(" << v.x() << ", " << v.y() << ", " << v.z() << ")";
-  return o.str();
-}
-std::string num(double v) {  // 6 significant digits (std::to_string prints 1e-9 as 0.000000)
-  std::ostringstream o;
-  o << v;
   return o.str();
 }
 }  // namespace
@@ -97,9 +93,9 @@ void check_mach(long step, const GuardLimits& lim, const Funnel& funnel, const s
   const double s = funnel.sdf(x);  // > 0 inside the wall
   throw NumericalError("mach", step,
                        std::string(kPhase[static_cast<int>(p.phase[fastest])]) + " particle id " +
-                           std::to_string(p.id[fastest]) + " at " + vec(x / kUm) + " µm (" + num(std::abs(s) / kUm) +
+                           std::to_string(p.id[fastest]) + " at " + vec(x / kUm) + " µm (" + short_number(std::abs(s) / kUm) +
                            (s > 0 ? " µm inside the wall" : " µm from the wall") + ") moves at " +
-                           num(std::sqrt(v2_max)) + " m/s, above " + num(lim.max_mach) + " × the sound speed " + num(c) +
+                           short_number(std::sqrt(v2_max)) + " m/s, above " + short_number(lim.max_mach) + " × the sound speed " + short_number(c) +
                            " m/s");
 }
 

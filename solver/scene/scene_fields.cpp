@@ -1,9 +1,9 @@
 #include "solver/scene/scene_fields.hpp"
 
 #include <cmath>
-#include <sstream>
 
 #include "solver/common/errors.hpp"
+#include "solver/common/format.hpp"
 #include "solver/common/types.hpp"
 
 namespace pcrit {
@@ -92,11 +92,6 @@ std::vector<ChoiceField> make_choice_fields() {
   return f;
 }
 
-std::string fmt(double v) {
-  std::ostringstream o;
-  o << v;
-  return o.str();
-}
 }  // namespace
 
 const std::vector<NumericField>& numeric_fields() {
@@ -114,35 +109,35 @@ void validate_scene(const Scene& scene_in) {
   for (const auto& f : numeric_fields()) {
     const double v = f.ref(scene) / f.to_si;
     if (!std::isfinite(v) || v < f.lo || v > f.hi)
-      throw InputError("--" + f.key + " = " + fmt(v) + " is outside the allowed range [" + fmt(f.lo) + ", " +
-                       fmt(f.hi) + "]");
-    if (f.integer && v != std::round(v)) throw InputError("--" + f.key + " = " + fmt(v) + " must be an integer");
+      throw InputError("--" + f.key + " = " + short_number(v) + " is outside the allowed range [" + short_number(f.lo) + ", " +
+                       short_number(f.hi) + "]");
+    if (f.integer && v != std::round(v)) throw InputError("--" + f.key + " = " + short_number(v) + " must be an integer");
   }
   const auto& g = scene.geometry;
   const auto& shape = scene.membrane.shape;
   // The undeformed cell lies flat in the chamber: T must exceed its largest thickness.
   const double tmin_um = shape.max_thickness_m() / kUm;
   if (g.t_m / kUm < tmin_um)
-    throw InputError("--t-um = " + fmt(g.t_m / kUm) + " is thinner than the undeformed cell (maximum thickness " +
-                     fmt(tmin_um) + " µm from --r0-um/--c0-um/--c1-um/--c2-um): allowed range [" + fmt(tmin_um) +
+    throw InputError("--t-um = " + short_number(g.t_m / kUm) + " is thinner than the undeformed cell (maximum thickness " +
+                     short_number(tmin_um) + " µm from --r0-um/--c0-um/--c1-um/--c2-um): allowed range [" + short_number(tmin_um) +
                      ", 50] µm");
   // The taper narrows each side by l2·tanθ; the upstream shoulder (W − w)/2 − l2·tanθ must not be negative.
   const double narrowing_um = g.l2_m * std::tan(g.taper_angle_deg * M_PI / 180.0) / kUm;
   if (g.chamber_extra_m / kUm < 2.0 * narrowing_um)
-    throw InputError("--chamber-extra-um = " + fmt(g.chamber_extra_m / kUm) +
-                     " leaves a negative upstream shoulder for --l2-um = " + fmt(g.l2_m / kUm) +
-                     " and --taper-angle-deg = " + fmt(g.taper_angle_deg) + ": allowed range [" +
-                     fmt(2.0 * narrowing_um) + ", 100] µm");
+    throw InputError("--chamber-extra-um = " + short_number(g.chamber_extra_m / kUm) +
+                     " leaves a negative upstream shoulder for --l2-um = " + short_number(g.l2_m / kUm) +
+                     " and --taper-angle-deg = " + short_number(g.taper_angle_deg) + ": allowed range [" +
+                     short_number(2.0 * narrowing_um) + ", 100] µm");
   // The cell (diameter 2 R0) starts in the chamber formed by l3 + l1 and the width W.
   const double diameter_um = 2.0 * shape.r0_m / kUm;
   if ((g.l1_m + g.l3_m) / kUm < diameter_um + 2.0 * scene.d_over_r0 * shape.r0_m / kUm)
-    throw InputError("--l1-um + --l3-um = " + fmt((g.l1_m + g.l3_m) / kUm) +
+    throw InputError("--l1-um + --l3-um = " + short_number((g.l1_m + g.l3_m) / kUm) +
                      " µm is too short for the cell to start in the chamber: allowed range [" +
-                     fmt(diameter_um + 2.0 * scene.d_over_r0 * shape.r0_m / kUm) + ", 200] µm (cell diameter + 2d)");
+                     short_number(diameter_um + 2.0 * scene.d_over_r0 * shape.r0_m / kUm) + ", 200] µm (cell diameter + 2d)");
   if ((g.w_m + g.chamber_extra_m) / kUm < diameter_um)
-    throw InputError("--w-um + --chamber-extra-um = " + fmt((g.w_m + g.chamber_extra_m) / kUm) +
-                     " µm (chamber width W) is narrower than the cell diameter " + fmt(diameter_um) +
-                     " µm: allowed range [" + fmt(diameter_um) + ", 130] µm");
+    throw InputError("--w-um + --chamber-extra-um = " + short_number((g.w_m + g.chamber_extra_m) / kUm) +
+                     " µm (chamber width W) is narrower than the cell diameter " + short_number(diameter_um) +
+                     " µm: allowed range [" + short_number(diameter_um) + ", 130] µm");
   if (shape.max_thickness_m() <= 0.0 || shape.thickness_m(0.0) < 0.0)
     throw InputError("--c0-um/--c1-um/--c2-um give a non-positive cell thickness: C0 must be ≥ 0 and D(r) > 0");
 }
