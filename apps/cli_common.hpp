@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "calibration/first_guess.hpp"
 #include "solver/critical/coupled_evaluator.hpp"
 #include "solver/critical/quasi_static_evaluator.hpp"
 #include "solver/run/cell_run.hpp"
@@ -55,12 +56,16 @@ struct CriticalCliOptions {
   double dp_guess_pa = 0;
   std::string dp_guess_table;  // surrogate table giving each scene's first pressure (× dp_guess_scale)
   double dp_guess_scale = 1.0;
+  bool dp_guess_learn = false;  // sweep: the scale from the nearest finished point (TableFirstGuess::learn)
+  std::shared_ptr<calib::TableFirstGuess> table_guess;  // set from dp_guess_table by finish_critical_options
   bool no_cache = false;
   bool with_run_options = true;  // the coupled run's options (and its wall rule) are on the command line
 };
 void add_critical_options(CLI::App* sub, CriticalCliOptions& c);
 void finish_critical_options(CriticalCliOptions& c);  // after parsing; throws InputError
 EvaluatorFactory evaluator_factory(const CriticalCliOptions& c);
+// One bisection run as a progress line on stderr ("  ΔP = … Pa: blocked (…); bracket […]").
+void print_evaluation(const Evaluation& e, const CriticalResult& so_far);
 
 // Options of the quasi-static push (its loading step, seal, and with `wall_rule` the membrane–wall
 // range, which otherwise comes from the run options), bound to `o`.

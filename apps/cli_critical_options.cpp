@@ -2,7 +2,6 @@
 #include <cstdio>
 
 #include "apps/cli_common.hpp"
-#include "calibration/first_guess.hpp"
 #include "solver/common/errors.hpp"
 
 namespace pcrit::cli {
@@ -61,15 +60,23 @@ EvaluatorFactory evaluator_factory(const CriticalCliOptions& c) {
                                     : coupled_evaluator_factory(c.coupled);
 }
 
+void print_evaluation(const Evaluation& e, const CriticalResult& s) {
+  std::fprintf(stderr, "  ΔP = %.4f Pa: %s%s (t_sim %.4f s, wall %.1f s); bracket [%.4f, %.4f] Pa\n",
+               e.dp_pa, to_string(e.outcome), e.cached ? " (cached)" : "", e.t_sim_s, e.wall_s, s.lo_pa, s.hi_pa);
+}
+
 void finish_critical_options(CriticalCliOptions& c) {
   if (c.dp_guess_pa > 0) {
     c.critical.initial_from_scaling = false;
     c.critical.bisection.initial_dp_pa = c.dp_guess_pa;
   }
-  if (!c.dp_guess_table.empty())
-    c.critical.initial_guess_pa = calib::first_guess_from_table(
+  if (!c.dp_guess_table.empty()) {
+    auto g = std::make_shared<calib::TableFirstGuess>(
         calib::load_surrogate_table(c.dp_guess_table), c.dp_guess_scale,
         [](const std::string& m) { std::fprintf(stderr, "pcrit: warning: %s\n", m.c_str()); });
+    c.table_guess = g;
+    c.critical.initial_guess_pa = [g](const Scene& s) { return (*g)(s); };
+  }
   c.critical.use_cache = !c.no_cache;
   // One membrane–wall rule for both forward models: where the run options are on the command
   // line (critical, sweep), the push takes theirs.

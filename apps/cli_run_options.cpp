@@ -42,6 +42,15 @@ void add_run_options(CLI::App* sub, RunOptions& r) {
   sub->add_option("--wall-stiffness-over-ks", r.coupling.wall.stiffness_over_ks,
                   "membrane–wall repulsion stiffness floor [k_s]")
       ->check(CLI::Range(0.1, 1e4))->capture_default_str()->group(g);
+  sub->add_option("--wall-stiffness-over-load", r.coupling.wall.stiffness_over_load,
+                  "membrane–wall repulsion stiffness from the load [ΔP d² / r_c]")
+      ->check(CLI::Range(0.1, 1e4))->capture_default_str()->group(g);
+  sub->add_option("--fluid-wall-stiffness-over-load", r.coupling.fluid_wall_stiffness_over_load,
+                  "fluid–wall safety repulsion stiffness [ΔP d]")
+      ->check(CLI::Range(0.1, 1e4))->capture_default_str()->group(g);
+  sub->add_option("--barrier-stiffness-over-load", r.coupling.barrier_stiffness_over_load,
+                  "fluid–membrane barrier stiffness [ΔP d]")
+      ->check(CLI::Range(0.1, 1e4))->capture_default_str()->group(g);
   sub->add_option("--fluid-wall-range-over-d", r.coupling.fluid_wall_range_over_d,
                   "fluid–wall safety repulsion range [d] (0: off)")
       ->check(CLI::Range(0.0, 1.0))->capture_default_str()->group(g);

@@ -29,9 +29,7 @@ Command register_critical(CLI::App& app) {
             const EvaluatorFactory factory = evaluator_factory(*opts);
             const CriticalResult r =
                 critical_pressure(*scene, opts->critical, factory, [](const Evaluation& e, const CriticalResult& s) {
-                  std::fprintf(stderr, "  ΔP = %.4f Pa: %s%s (t_sim %.4f s, wall %.1f s); bracket [%.4f, %.4f] Pa\n",
-                               e.dp_pa, to_string(e.outcome), e.cached ? " (cached)" : "", e.t_sim_s, e.wall_s,
-                               s.lo_pa, s.hi_pa);
+                  print_evaluation(e, s);
                 });
             const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
             nlohmann::json j = to_json(r);

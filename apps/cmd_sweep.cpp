@@ -8,15 +8,16 @@
 #include "calibration/surrogate_table.hpp"
 #include "pcrit_version.hpp"
 #include "solver/common/errors.hpp"
+#include "solver/common/format.hpp"
 #include "solver/scene/scene_fields.hpp"
 
 namespace pcrit::cli {
 
 namespace {
-// "t-um=3.0000 w-um=2.4000 " : a grid point in progress lines and messages.
+// "kappa-j=2e-19 t-um=3 w-um=2.4 " : a grid point in progress lines and messages.
 std::string point_label(const GridPoint& p) {
   std::string s;
-  for (const auto& [k, v] : p.coordinates) s += k + "=" + std::to_string(v).substr(0, 6) + " ";
+  for (const auto& [k, v] : p.coordinates) s += k + "=" + short_number(v) + " ";
   return s;
 }
 
@@ -90,6 +91,10 @@ Command register_sweep(CLI::App& app) {
   add_quasi_static_options(sub, opts->quasi_static);
   add_json_option(sub, *json_path);
   sub->add_option("--grid", *grid, "grid over scene keys (see above)")->required();
+  sub->add_flag("--dp-guess-learn", opts->dp_guess_learn,
+                "each point's first pressure: --dp-guess-table's ΔP_c × (ΔP_c / table value) of the nearest "
+                "point finished so far, instead of × --dp-guess-scale")
+      ->needs(sub->get_option("--dp-guess-table"))->group("Bisection");
   sub->add_option("--csv", *csv_path, "also write the points as CSV");
   sub->add_option("--surrogate-table", *table_path,
                   "also write the points as a surrogate table F = ΔP_c R0/G_s over (T/R0, w/R0, κ̂) for "
@@ -107,7 +112,8 @@ Command register_sweep(CLI::App& app) {
                                                                                   int n) {
               std::fprintf(stderr, "[%d/%d] %s ΔP_c = %.4f Pa [%.4f, %.4f] %s%s\n", i + 1, n, point_label(r.point).c_str(), r.dp_c_pa,
                            r.lo_pa, r.hi_pa, r.status.c_str(), r.from_store ? " (stored)" : "");
-            });
+              if (opts->dp_guess_learn && r.converged) opts->table_guess->learn(r.point.scene, r.dp_c_pa);
+            }, [&](const Evaluation& e, const CriticalResult& s) { print_evaluation(e, s); });
             FILE* csv = csv_path->empty() ? nullptr : std::fopen(csv_path->c_str(), "w");
             if (!csv_path->empty() && !csv) throw InputError("--csv: cannot write '" + *csv_path + "'");
             bool header = false;

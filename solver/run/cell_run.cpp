@@ -84,14 +84,19 @@ CellRun::CellRun(const CellRun& from, const Scene& scene)
 
 namespace {
 // Safety repulsion of plasma/cytoplasm from the walls, as an extra force (CouplingOptions).
-void apply_fluid_wall_repulsion(CellInFunnel& sys) {
+// `load_factor`: the body force's ramp factor. k is sized from the load ΔP (CouplingOptions), so it
+// ramps with it: lattice points seeded within its range of the taper's slanted walls are eased
+// out instead of kicked (at full k from t = 0 the peak Re at 3 Pa was 0.55, against 0.06).
+void apply_fluid_wall_repulsion(CellInFunnel& sys, double load_factor) {
+  WallRepulsionParams w = sys.fluid_wall;
+  w.stiffness_n_per_m *= load_factor;
   sph::Particles& p = sys.fluid->particles();
   const std::size_t n = p.size();
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     Vec3 f = Vec3::Zero();
     if (p.phase[i] == sph::Phase::Plasma || p.phase[i] == sph::Phase::Cytoplasm)
-      f = wall_repulsion_force(sys.funnel, sys.fluid_wall, p.position(i));
+      f = wall_repulsion_force(sys.funnel, w, p.position(i));
     p.fx_ext[i] = f.x();
     p.fy_ext[i] = f.y();
     p.fz_ext[i] = f.z();
@@ -194,13 +199,14 @@ RunSummary CellRun::run(double t_max_factor, RunObserver* observer, bool show_pr
       next_sample += sample_dt;
       if (outcome != Outcome::Undecided || t >= t_max) break;
     }
-    fluid.set_body_force_factor(ramp > 0 ? std::min(1.0, t / ramp) : 1.0);
+    const double load_factor = ramp > 0 ? std::min(1.0, t / ramp) : 1.0;
+    fluid.set_body_force_factor(load_factor);
     // (1)–(4) fluid rates on every particle, membrane particles included.
     fluid.update_neighbours();
     fluid.equation_of_state();
     fluid.extrapolate_walls();
     if (sys.fluid_wall.range_m > 0)
-      apply_fluid_wall_repulsion(sys);
+      apply_fluid_wall_repulsion(sys, load_factor);
     else
       clear_extra_forces(fluid.particles());
     barrier.apply(sys.barrier, sys.x_m, fluid);

@@ -89,6 +89,9 @@ TEST(SweepCli, QuasiStaticSweepWritesASurrogateTable) {
                            "qs.db --grid \"t_um=3.0,3.6 w_um=2.7,3.0 kappa_j=2e-19,4e-19\" --csv " + dir + "qs.csv";
   CliResult r = run_pcrit(base + " --surrogate-table " + dir + "qs_table.csv");
   ASSERT_EQ(r.exit_code, 0) << r.output;
+  // Progress: each run of the bisection, and each point by its coordinates as given.
+  EXPECT_NE(r.output.find("  ΔP = "), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("[8/8] t-um=3.6 w-um=3 kappa-j=4e-19 "), std::string::npos) << r.output;
   std::ifstream table(dir + "qs_table.csv");
   std::string text((std::istreambuf_iterator<char>(table)), std::istreambuf_iterator<char>());
   for (const char* key : {"# source: quasi-static", "# resolution: d/R0 = 0.3", "# code_version:", "# command: pcrit sweep"})
@@ -136,6 +139,11 @@ TEST(SweepCli, QuasiStaticSweepWritesASurrogateTable) {
   EXPECT_EQ(r.exit_code, 2) << r.output;  // refused before any run
   EXPECT_NE(r.output.find("--surrogate-table"), std::string::npos) << r.output;
   EXPECT_EQ(r.output.find("ΔP_c ="), std::string::npos) << "a point ran: " << r.output;
+  // Learning the guess's scale from finished points needs a table to scale.
+  r = run_pcrit("sweep --config " + source_path("data/scenes/wu2015.toml") +
+                " --d-over-r0 0.3 --method quasi-static --db " + dir + "qs.db --grid \"w_um=2.7,3.0\" --dp-guess-learn");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("--dp-guess-table"), std::string::npos) << r.output;
 }
 
 }  // namespace

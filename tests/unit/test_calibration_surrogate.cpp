@@ -195,7 +195,7 @@ TEST(FirstGuess, IsTheScaledTableValueAndWarnsOutside) {
   const SurrogateTable t = make_standin_table();
   const SurrogateModel m(t, kR0);
   std::vector<std::string> warnings;
-  const auto guess = first_guess_from_table(t, 0.6, [&](const std::string& s) { warnings.push_back(s); });
+  const TableFirstGuess guess(t, 0.6, [&](const std::string& s) { warnings.push_back(s); });
   Scene s;
   s.membrane.shape.r0_m = kR0;
   s.geometry.t_m = 3.2e-6;
@@ -208,4 +208,30 @@ TEST(FirstGuess, IsTheScaledTableValueAndWarnsOutside) {
   EXPECT_NEAR(guess(s), 0.6 * m.predict({4.0e-6, 2.2e-6, 5e-6, 2e-19}).dp_c_pa, 1e-12);
   ASSERT_EQ(warnings.size(), 1u);
   EXPECT_NE(warnings[0].find("first guess"), std::string::npos) << warnings[0];
+}
+
+TEST(FirstGuess, LearnsTheRatioOfTheNearestFinishedPoint) {
+  const SurrogateTable t = make_standin_table();
+  const SurrogateModel m(t, kR0);
+  TableFirstGuess guess(t, 0.6);
+  auto scene = [](double t_um, double w_um, double kappa_j) {
+    Scene s;
+    s.membrane.shape.r0_m = kR0;
+    s.geometry.t_m = t_um * 1e-6;
+    s.geometry.w_m = w_um * 1e-6;
+    s.membrane.gs_n_per_m = 5e-6;
+    s.membrane.kappa_j = kappa_j;
+    return s;
+  };
+  auto table_pa = [&](const Scene& s) {
+    return m.predict({s.geometry.t_m, s.geometry.w_m, s.membrane.gs_n_per_m, s.membrane.kappa_j}).dp_c_pa;
+  };
+  const Scene thin = scene(2.6, 2.4, 2e-19), thick = scene(3.8, 2.4, 2e-19), soft = scene(2.6, 2.4, 0.5e-19);
+  guess.learn(thin, 1.2 * table_pa(thin));    // a point that came out at 1.2 × the table
+  guess.learn(thick, 0.5 * table_pa(thick));  // and one at 0.5 ×
+  const Scene near_thin = scene(2.7, 2.6, 2e-19), near_thick = scene(3.6, 2.6, 2e-19);
+  EXPECT_NEAR(guess(near_thin) / table_pa(near_thin), 1.2, 1e-12);
+  EXPECT_NEAR(guess(near_thick) / table_pa(near_thick), 0.5, 1e-12);
+  // κ̂ counts in decades: a point 4 × softer at thin's (T, w) is nearer thin than thick.
+  EXPECT_NEAR(guess(soft) / table_pa(soft), 1.2, 1e-12);
 }
