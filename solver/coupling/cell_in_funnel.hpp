@@ -38,20 +38,21 @@ struct CouplingOptions {
   // wall at T = 3 µm was pushed into the wall (guard particle_in_wall at d = 0.15 R0,
   // 2026-12-13). Range fluid_wall_range_over_d·d (below the lattice's own d/2 distance from
   // planar walls, so a resting lattice feels nothing there), k = fluid_wall_stiffness_over_load · ΔP d.
-  // 100 (10 before session 10): a cell blocked at low ΔP lies on the taper's walls for 10⁵ steps
-  // with plasma particles caught in the 0.1 µm film between membrane and wall. At 10 the two soft
-  // springs on such a particle (this one and the barrier) hold only ≈ 3 ΔP over its area, the
-  // squeezed particle's own pressure pushed it into the wall, and the cell then blew up (guards
-  // mach and membrane_stretch in 5 of 12 points of the d = 0.3 R0 sweep). At 100 all five run to
-  // an outcome, no crossings, peak Ma ≤ 0.06 (docs/results.md, session 10). k ramps with the body
-  // force (cell_run.cpp), as ΔP does.
+  // A cell blocked at low ΔP lies on the taper's walls for 10⁵ steps with plasma particles caught
+  // in the 0.1 µm film between membrane and wall; at 10 this spring and the barrier hold only ≈ 3 ΔP
+  // over such a particle's area, it was pushed into the wall and the cell blew up (guards mach and
+  // membrane_stretch in 5 of 12 points of session 9's d = 0.3 R0 sweep). 100 for both runs all five
+  // to an outcome (no crossings, Ma ≤ 0.06) but roughens a fast passage (40 Pa: peak Re 0.2 → 1.7,
+  // Ma 0.03 → 0.23), so 10 stays the default and the SPH table sweep sets 100
+  // (bench/sph_table_sweep.sh; docs/results.md, session 10). k ramps with the body force
+  // (cell_run.cpp), as ΔP does.
   double fluid_wall_range_over_d = 0.3;
-  double fluid_wall_stiffness_over_load = 100.0;
+  double fluid_wall_stiffness_over_load = 10.0;
   // Fluid–membrane barrier (membrane_barrier.hpp): range barrier_range_over_d·d (below the
   // d/2 clearance the setup leaves, so the resting cell feels nothing),
-  // k = barrier_stiffness_over_load · ΔP d (100: as the fluid–wall one, see there). 0: off.
+  // k = barrier_stiffness_over_load · ΔP d (see the fluid–wall one for its value). 0: off.
   double barrier_range_over_d = 0.3;
-  double barrier_stiffness_over_load = 100.0;
+  double barrier_stiffness_over_load = 10.0;
   // Background pressure p_b = background_over_dp · ΔP (suppresses the tensile instability;
   // it also sets how strongly the particle arrangement resists rearrangement).
   double background_over_dp = 1.0;

@@ -64,10 +64,7 @@ TEST(CoarseCellRun, RigidCellBlocksAtTheTaper) {
   s.membrane.gs_n_per_m *= 100;
   s.membrane.kappa_j *= 100;
   s.fluid.mu_in_pa_s = s.fluid.mu_out_pa_s;
-  // Re ≤ 0.1 at 50 Pa: 0.115 measured at 3.0; 0.143 at 2.5 once the fluid–wall springs were 10 ×
-  // stiffer (session 10: the plasma between this stiff cell and the walls is squeezed out instead
-  // of into the wall), and Re ∝ ρ in the Stokes regime.
-  s.fluid.density_scale = 1.6;
+  s.fluid.density_scale = 2.5;  // Re ≤ 0.1 at 50 Pa (0.115 measured at 3.0)
   RunOptions o;
   o.t_max_s = 0.03;
   CellRun run(s, o);
@@ -101,9 +98,10 @@ TEST(CoarseCellRun, AHighPressurePassesThePaperPore) {
 
 // A point of the d = 0.3 R0 SPH table (session 9) whose first run blew up: the cell, blocked at
 // 4.9 Pa with its front in a 2.8 µm pore, lies on the taper's walls for 10⁵ steps; with the
-// soft fluid–wall and barrier springs of before session 10 a plasma particle caught between
-// membrane and wall was pushed into the wall at t ≈ 0.21 s and a membrane particle flew off at
-// 0.24 m/s (guard mach, step 148 099). With the stiffer springs it stays blocked and calm.
+// default fluid–wall and barrier springs (10 ΔP d) a plasma particle caught between membrane and
+// wall was pushed into the wall at t ≈ 0.21 s and a membrane particle flew off at 0.24 m/s (guard
+// mach, step 148 099). With the SPH table's springs (100 ΔP d, the fluid–wall one ramped with the
+// load) it stays blocked and calm; unramped, their start kicked the lattice to peak Re 0.235.
 TEST(CoarseCellRun, ACellLyingOnTheWallsAtLowPressureStaysCalm) {
   Scene s = coarse_scene(4.933919076133839);
   s.geometry.t_m = 2.6e-6;
@@ -112,6 +110,8 @@ TEST(CoarseCellRun, ACellLyingOnTheWallsAtLowPressureStaysCalm) {
   s.fluid.mu_in_pa_s = s.fluid.mu_out_pa_s;
   s.fluid.density_scale = 7.5;
   RunOptions o;
+  o.coupling.fluid_wall_stiffness_over_load = 100;  // as bench/sph_table_sweep.sh
+  o.coupling.barrier_stiffness_over_load = 100;
   o.t_max_s = 0.3;  // blocked at 0.231 s (2026-12-14)
   CellRun run(s, o);
   const RunSummary r = run.run();  // a guard would throw NumericalError here
