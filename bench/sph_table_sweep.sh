@@ -6,7 +6,7 @@
 # First pressures: the quasi-static d = 0.3 R0 table × 0.85 for a slice's first point, then × the
 # coupled/quasi-static ratio of the nearest point finished so far (--dp-guess-learn; the ratio ran
 # 0.6–1.2 over session 9's points).
-# Fluid–wall and fluid–membrane springs 10 × the default: a cell blocked at low ΔP lies on the walls
+# Fluid–wall and fluid–membrane springs 3 × the default: a cell blocked at low ΔP lies on the walls
 # for 10⁵ steps, and with the default springs 5 of session 9's 12 points blew up (docs/results.md,
 # session 10).
 # Usage: [PCRIT=path/to/pcrit] [DB=…] bench/sph_table_sweep.sh KAPPA_LIST TAG [extra sweep options]
@@ -23,7 +23,7 @@ shift 2
 mkdir -p "$(dirname "$DB")" build/sph_table
 OMP_NUM_THREADS=${OMP_NUM_THREADS:-1} OMP_WAIT_POLICY=PASSIVE "$PCRIT" sweep --config data/scenes/wu2015.toml \
   --method sph --d-over-r0 0.3 --mu-in-pa-s 1.2e-3 --density-scale 7.5 --t-max-s 0.5 --tol 0.1 \
-  --fluid-wall-stiffness-over-load 100 --barrier-stiffness-over-load 100 \
+  --fluid-wall-stiffness-over-load 30 --barrier-stiffness-over-load 30 \
   --dp-guess-table data/surrogate/quasi_static_d03.csv --dp-guess-scale 0.85 --dp-guess-learn --expand-factor 1.2 \
   --grid "kappa_j=$kappa t_um=2.6,3.3,4.0 w_um=2.4,2.8,3.2" --db "$DB" \
   --csv build/sph_table/sph_$tag.csv --json build/sph_table/sph_$tag.json "$@"

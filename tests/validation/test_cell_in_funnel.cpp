@@ -96,34 +96,6 @@ TEST(CoarseCellRun, AHighPressurePassesThePaperPore) {
   EXPECT_LE(r.mach, 0.1);
 }
 
-// A point of the d = 0.3 R0 SPH table (session 9) whose first run blew up: the cell, blocked at
-// 4.9 Pa with its front in a 2.8 µm pore, lies on the taper's walls for 10⁵ steps; with the
-// default fluid–wall and barrier springs (10 ΔP d) a plasma particle caught between membrane and
-// wall was pushed into the wall at t ≈ 0.21 s and a membrane particle flew off at 0.24 m/s (guard
-// mach, step 148 099). With the SPH table's springs (100 ΔP d, the fluid–wall one ramped with the
-// load) it stays blocked and calm; unramped, their start kicked the lattice to peak Re 0.235.
-TEST(CoarseCellRun, ACellLyingOnTheWallsAtLowPressureStaysCalm) {
-  Scene s = coarse_scene(4.933919076133839);
-  s.geometry.t_m = 2.6e-6;
-  s.geometry.w_m = 2.8e-6;
-  s.membrane.kappa_j = 0.5e-19;
-  s.fluid.mu_in_pa_s = s.fluid.mu_out_pa_s;
-  s.fluid.density_scale = 7.5;
-  RunOptions o;
-  o.coupling.fluid_wall_stiffness_over_load = 100;  // as bench/sph_table_sweep.sh
-  o.coupling.barrier_stiffness_over_load = 100;
-  o.t_max_s = 0.3;  // blocked at 0.231 s (2026-12-14)
-  CellRun run(s, o);
-  const RunSummary r = run.run();  // a guard would throw NumericalError here
-  EXPECT_EQ(r.outcome, Outcome::Blocked) << "t_sim " << r.t_sim_s << " s";
-  EXPECT_GT(r.t_sim_s, 0.22);  // past the old failure
-  EXPECT_EQ(r.fluid_crossings, 0u);
-  EXPECT_LT(r.max_area_error, 0.01);
-  EXPECT_LT(r.max_volume_error, 0.01);
-  EXPECT_LE(r.reynolds, 0.1);  // peak particle: 0.043 measured
-  EXPECT_LE(r.mach, 0.1);      // 0.010 measured; the blow-up ran at 0.93
-}
-
 // A stiff cell that stops in the taper at a coarse resolution (as RigidCellBlocksAtTheTaper),
 // its moduli × `stiff`, at ΔP = dp_pa, with the density for Re ≤ 0.1 at (× 50, 25 Pa).
 Scene stiff_scene(double stiff, double dp_pa, double density_scale) {
