@@ -1,5 +1,5 @@
 # Markdown table of a stored SPH sweep (data/sweeps/*.sqlite): each point, its bracket, status and runs.
-# Usage: python3 bench/sph_table_report.py data/sweeps/sph_d03.sqlite
+# Usage: python3 bench/sph_table_report.py data/sweeps/sph_d03.sqlite (or a kept one under docs/data/)
 import json, sqlite3, sys
 db = sqlite3.connect(sys.argv[1])
 keys = {k: json.loads(j) for k, j in db.execute("select key, inputs_json from keys")}

@@ -2,13 +2,13 @@
 # The coupled SPH ΔP_c table at d = 0.3 R0 (issue 7; docs/results.md, "A coupled SPH ΔP_c table at
 # d = 0.3 R0"). Resumable: every run is stored in the database, so rerunning the same command after an
 # interruption repeats nothing — but only with a binary built from the same sources (the cache key
-# holds their hash): build it from the commit named in data/sweeps/README.md.
+# holds their hash; data/sweeps/README.md).
 # First pressures: the quasi-static d = 0.3 R0 table × 0.85 for a slice's first point, then × the
 # coupled/quasi-static ratio of the nearest point finished so far (--dp-guess-learn; the ratio ran
 # 0.6–1.2 over session 9's points).
-# Fluid–wall and fluid–membrane springs 3 × the default: a cell blocked at low ΔP lies on the walls
-# for 10⁵ steps, and with the default springs 5 of session 9's 12 points blew up (docs/results.md,
-# session 10).
+# With the default fluid springs, points whose lowest run is a long blocked one at low ΔP can blow
+# up; stiffer springs (--fluid-wall-stiffness-over-load, --barrier-stiffness-over-load) avoid that
+# but raise ΔP_c in the narrow pore (docs/results.md, session 10): unresolved.
 # Usage: [PCRIT=path/to/pcrit] [DB=…] bench/sph_table_sweep.sh KAPPA_LIST TAG [extra sweep options]
 #   e.g. bench/sph_table_sweep.sh 2e-19 k2     (one process per κ slice; two fit on two cores)
 #   the whole grid, for the table, once every point is stored:
@@ -23,7 +23,6 @@ shift 2
 mkdir -p "$(dirname "$DB")" build/sph_table
 OMP_NUM_THREADS=${OMP_NUM_THREADS:-1} OMP_WAIT_POLICY=PASSIVE "$PCRIT" sweep --config data/scenes/wu2015.toml \
   --method sph --d-over-r0 0.3 --mu-in-pa-s 1.2e-3 --density-scale 7.5 --t-max-s 0.5 --tol 0.1 \
-  --fluid-wall-stiffness-over-load 30 --barrier-stiffness-over-load 30 \
   --dp-guess-table data/surrogate/quasi_static_d03.csv --dp-guess-scale 0.85 --dp-guess-learn --expand-factor 1.2 \
   --grid "kappa_j=$kappa t_um=2.6,3.3,4.0 w_um=2.4,2.8,3.2" --db "$DB" \
   --csv build/sph_table/sph_$tag.csv --json build/sph_table/sph_$tag.json "$@"
