@@ -8,11 +8,14 @@
 #include <string>
 #include <vector>
 
-#include "calibration/first_guess.hpp"
 #include "solver/critical/coupled_evaluator.hpp"
 #include "solver/critical/quasi_static_evaluator.hpp"
 #include "solver/run/cell_run.hpp"
 #include "solver/scene/scene.hpp"
+
+namespace pcrit::calib {
+class TableFirstGuess;
+}
 
 namespace pcrit::cli {
 

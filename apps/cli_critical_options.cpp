@@ -2,6 +2,7 @@
 #include <cstdio>
 
 #include "apps/cli_common.hpp"
+#include "calibration/first_guess.hpp"
 #include "solver/common/errors.hpp"
 
 namespace pcrit::cli {

@@ -5,6 +5,7 @@
 #include <ctime>
 
 #include "apps/cli_common.hpp"
+#include "calibration/first_guess.hpp"
 #include "calibration/surrogate_table.hpp"
 #include "pcrit_version.hpp"
 #include "solver/common/errors.hpp"

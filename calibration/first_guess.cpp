@@ -7,13 +7,6 @@
 
 namespace pcrit::calib {
 
-namespace {
-double kappa_hat(const Scene& s) {
-  const double r0 = s.membrane.shape.r0_m;
-  return s.membrane.kappa_j / (s.membrane.gs_n_per_m * r0 * r0);
-}
-}  // namespace
-
 TableFirstGuess::TableFirstGuess(SurrogateTable table, double scale, std::function<void(const std::string&)> warn)
     : table_(std::move(table)), scale_(scale), warn_(std::move(warn)) {}
 
@@ -24,20 +17,22 @@ double TableFirstGuess::table_pa(const Scene& s) const {
   return model.dp_c_pa({s.geometry.t_m, s.geometry.w_m, s.membrane.gs_n_per_m, s.membrane.kappa_j});
 }
 
-double TableFirstGuess::operator()(const Scene& s) const {
+TableFirstGuess::Coordinates TableFirstGuess::coordinates(const Scene& s) {
   const double r0 = s.membrane.shape.r0_m;
+  return {s.geometry.t_m / r0, s.geometry.w_m / r0,
+          std::log10(kappa_hat(s.membrane.kappa_j, s.membrane.gs_n_per_m, r0))};
+}
+
+double TableFirstGuess::operator()(const Scene& s) const {
+  const Coordinates c = coordinates(s);
   double scale = scale_, best = std::numeric_limits<double>::infinity();
   for (const Learned& l : learned_) {
-    const double d = std::hypot(s.geometry.t_m / r0 - l.t_hat, s.geometry.w_m / r0 - l.w_hat,
-                                std::log10(kappa_hat(s)) - l.log_kappa_hat);
+    const double d = std::hypot(c.t_hat - l.at.t_hat, c.w_hat - l.at.w_hat, c.log_kappa_hat - l.at.log_kappa_hat);
     if (d < best) best = d, scale = l.ratio;  // the first learned wins a tie: the order is the sweep's
   }
   return scale * table_pa(s);
 }
 
-void TableFirstGuess::learn(const Scene& s, double dp_c_pa) {
-  const double r0 = s.membrane.shape.r0_m;
-  learned_.push_back({s.geometry.t_m / r0, s.geometry.w_m / r0, std::log10(kappa_hat(s)), dp_c_pa / table_pa(s)});
-}
+void TableFirstGuess::learn(const Scene& s, double dp_c_pa) { learned_.push_back({coordinates(s), dp_c_pa / table_pa(s)}); }
 
 }  // namespace pcrit::calib

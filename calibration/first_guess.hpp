@@ -24,9 +24,14 @@ class TableFirstGuess {
   void learn(const Scene& s, double dp_c_pa);
 
  private:
-  struct Learned {
-    double t_hat, w_hat, log_kappa_hat, ratio;
+  struct Coordinates {
+    double t_hat, w_hat, log_kappa_hat;
   };
+  struct Learned {
+    Coordinates at;
+    double ratio;  // ΔP_c / table value
+  };
+  static Coordinates coordinates(const Scene& s);
   double table_pa(const Scene& s) const;
   SurrogateTable table_;
   double scale_;

@@ -59,7 +59,7 @@ double SurrogateModel::f(double t_hat, double w_hat, double kappa_hat) const {
 Prediction SurrogateModel::predict(const DesignPoint& p) const {
   if (!(p.gs_n_per_m > 0.0) || !(p.kappa_j > 0.0) || !(p.t_m > 0.0) || !(p.w_m > 0.0))
     throw InputError("surrogate: T, w, G_s and κ must be > 0 (κ̂ = κ/(G_s R0²) is interpolated in its logarithm)");
-  const double coords[3] = {p.t_m / r0_m_, p.w_m / r0_m_, p.kappa_j / (p.gs_n_per_m * r0_m_ * r0_m_)};
+  const double coords[3] = {p.t_m / r0_m_, p.w_m / r0_m_, kappa_hat(p.kappa_j, p.gs_n_per_m, r0_m_)};
   const std::vector<double>* axes[3] = {&table_.t_hat, &table_.w_hat, &table_.kappa_hat};
   const char* names[3] = {"T/R0", "w/R0", "kappa_hat"};
   double clamped[3];

@@ -131,7 +131,7 @@ SurrogateTable make_surrogate_table(const std::vector<CriticalPressureSample>& s
       throw InputError("surrogate table: samples need T, w, G_s, κ and ΔP_c > 0");
     ts.push_back(s.t_m / r0_m);
     ws.push_back(s.w_m / r0_m);
-    ks.push_back(s.kappa_j / (s.gs_n_per_m * r0_m * r0_m));
+    ks.push_back(kappa_hat(s.kappa_j, s.gs_n_per_m, r0_m));
   }
   t.t_hat = distinct(ts);
   t.w_hat = distinct(ws);

@@ -21,6 +21,9 @@ struct SurrogateTable {
   }
 };
 
+// κ̂ = κ / (G_s R0²), the table's third axis (DESIGN §3).
+inline double kappa_hat(double kappa_j, double gs_n_per_m, double r0_m) { return kappa_j / (gs_n_per_m * r0_m * r0_m); }
+
 // Provenance keys every table must state.
 const std::vector<std::string>& required_provenance_keys();
 

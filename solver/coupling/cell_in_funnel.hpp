@@ -43,9 +43,9 @@ struct CouplingOptions {
   // over such a particle's area, it was pushed into the wall and the cell blew up (guards mach and
   // membrane_stretch in 5 of 12 points of session 9's d = 0.3 R0 sweep). Stiffer springs (30–100
   // for both) run those cases to an outcome, but they roughen a fast passage (40 Pa: peak Re 0.2 →
-  // 0.5 at 30, 1.7 at 100) and made the narrow pore block at 16–19 Pa (ΔP_c 12.97 Pa with 10; the
-  // trapped plasma may narrow it), so 10 stays: unresolved (docs/results.md, session 10). k ramps with the body force
-  // (cell_run.cpp), as ΔP does.
+  // 0.5 at 30, 1.7 at 100) and made the narrow pore block at 16–19 Pa (threshold band 13.5–14.5 Pa
+  // with 10; the trapped plasma may narrow it), so 10 stays: unresolved (docs/results.md, session
+  // 10). k ramps with the body force (cell_run.cpp), as ΔP does.
   double fluid_wall_range_over_d = 0.3;
   double fluid_wall_stiffness_over_load = 10.0;
   // Fluid–membrane barrier (membrane_barrier.hpp): range barrier_range_over_d·d (below the
