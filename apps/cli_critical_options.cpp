@@ -1,5 +1,6 @@
 // Options of the ΔP_c bisection shared by critical and sweep.
 #include <cstdio>
+#include <string>
 
 #include "apps/cli_common.hpp"
 #include "calibration/first_guess.hpp"
@@ -13,7 +14,8 @@ void add_critical_options(CLI::App* sub, CriticalCliOptions& c) {
                   "forward model: sph (coupled SPH–membrane run) or quasi-static (membrane alone, pushed by the "
                   "pressure step across its seal; docs/model.md)")
       ->check(CLI::IsMember({"sph", "quasi-static"}))->capture_default_str()->group(g);
-  sub->add_option("--tol", c.critical.bisection.rel_tol, "relative width of the final bracket (hi − lo)/mid [1]")
+  sub->add_option("--tol", c.critical.bisection.rel_tol, "relative width of the final bracket (hi − lo)/mid [1]; with --method sph no finer than "
+                  "≈ 0.07: single runs flip outcome within ± 3.6 % of ΔP_c (docs/model.md)")
       ->check(CLI::Range(1e-4, 0.5))->capture_default_str()->group(g);
   auto* guess = sub->add_option("--dp-guess-pa", c.dp_guess_pa, "first pressure tried [Pa] (default: 3.56 G_s/R0, DESIGN §3)")
       ->check(CLI::Range(1e-3, 1e4))->group(g);
@@ -62,8 +64,15 @@ EvaluatorFactory evaluator_factory(const CriticalCliOptions& c) {
 }
 
 void print_evaluation(const Evaluation& e, const CriticalResult& s) {
-  std::fprintf(stderr, "  ΔP = %.4f Pa: %s%s (t_sim %.4f s, wall %.1f s); bracket [%.4f, %.4f] Pa\n",
-               e.dp_pa, to_string(e.outcome), e.cached ? " (cached)" : "", e.t_sim_s, e.wall_s, s.lo_pa, s.hi_pa);
+  // A bound is 0 until a run has blocked (lo) or passed (hi): print it as "?".
+  const auto bound = [](double p) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.4f", p);
+    return p > 0 ? std::string(buf) : std::string("?");
+  };
+  std::fprintf(stderr, "  ΔP = %.4f Pa: %s%s (t_sim %.4f s, wall %.1f s); bracket [%s, %s] Pa\n", e.dp_pa,
+               to_string(e.outcome), e.cached ? " (cached)" : "", e.t_sim_s, e.wall_s, bound(s.lo_pa).c_str(),
+               bound(s.hi_pa).c_str());
 }
 
 void finish_critical_options(CriticalCliOptions& c) {

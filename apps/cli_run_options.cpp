@@ -51,6 +51,9 @@ void add_run_options(CLI::App* sub, RunOptions& r) {
   sub->add_option("--barrier-stiffness-over-load", r.coupling.barrier_stiffness_over_load,
                   "fluid–membrane barrier stiffness [ΔP d]")
       ->check(CLI::Range(0.1, 1e4))->capture_default_str()->group(g);
+  sub->add_option("--fluid-spring-floor-over-gs-r0", r.coupling.fluid_spring_floor_over_gs_r0,
+                  "floor on both fluid springs' stiffness [G_s/R0 · d] (0: none)")
+      ->check(CLI::Range(0.0, 1e4))->capture_default_str()->group(g);
   sub->add_option("--fluid-wall-range-over-d", r.coupling.fluid_wall_range_over_d,
                   "fluid–wall safety repulsion range [d] (0: off)")
       ->check(CLI::Range(0.0, 1.0))->capture_default_str()->group(g);

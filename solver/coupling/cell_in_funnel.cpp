@@ -122,8 +122,9 @@ void set_driving_pressure(CellInFunnel& sys, const MembraneParams& membrane, con
   const double d = sys.spacing_m;
   sys.g_m_per_s2 = dp_pa / (sys.rho0_kg_per_m3 * sys.funnel.length_m());  // ΔP = ρ g L with the scaled density
   sys.wall.stiffness_n_per_m = o.wall.stiffness_n_per_m(membrane.ks_n_per_m(), dp_pa, d, sys.wall.range_m);
-  sys.fluid_wall.stiffness_n_per_m = o.fluid_wall_stiffness_over_load * dp_pa * d;
-  sys.barrier.stiffness_n_per_m = o.barrier_stiffness_over_load * dp_pa * d;
+  const double floor_pa = o.fluid_spring_floor_over_gs_r0 * membrane.gs_n_per_m / membrane.shape.r0_m;
+  sys.fluid_wall.stiffness_n_per_m = std::max(o.fluid_wall_stiffness_over_load * dp_pa, floor_pa) * d;
+  sys.barrier.stiffness_n_per_m = std::max(o.barrier_stiffness_over_load * dp_pa, floor_pa) * d;
   sys.fluid->set_body_accel(Vec3(sys.g_m_per_s2, 0, 0));
   sys.fluid->set_background_pressure(o.background_over_dp * dp_pa);
 }

@@ -39,13 +39,14 @@ struct CouplingOptions {
   // 2026-12-13). Range fluid_wall_range_over_d·d (below the lattice's own d/2 distance from
   // planar walls, so a resting lattice feels nothing there), k = fluid_wall_stiffness_over_load · ΔP d.
   // A cell blocked at low ΔP lies on the taper's walls for 10⁵ steps with plasma particles caught
-  // in the 0.1 µm film between membrane and wall; at 10 this spring and the barrier hold only ≈ 3 ΔP
-  // over such a particle's area, it was pushed into the wall and the cell blew up (guards mach and
-  // membrane_stretch in 5 of 12 points of session 9's d = 0.3 R0 sweep). Stiffer springs (30–100
-  // for both) run those cases to an outcome, but they roughen a fast passage (40 Pa: peak Re 0.2 →
-  // 0.5 at 30, 1.7 at 100) and made the narrow pore block at 16–19 Pa (threshold band 13.5–14.5 Pa
-  // with 10; the trapped plasma may narrow it), so 10 stays: unresolved (docs/results.md, session
-  // 10). k ramps with the body force (cell_run.cpp), as ΔP does.
+  // in the 0.1 µm film between membrane and wall. The membrane's elastic tension, which presses
+  // that film at the taper's corner, scales with G_s, not ΔP: at 10 ΔP d alone one such particle
+  // was pushed into the wall and the cell blew up (guards mach and membrane_stretch in 5 of 12
+  // points of session 9's d = 0.3 R0 sweep). Hence the floor below (session 11): k =
+  // max(10 ΔP, 75 G_s/R0) d, which is 10 ΔP d above ΔP = 7.5 G_s/R0 (9.6 Pa healthy). Uniformly
+  // stiffer springs (30–100 ΔP d) also stopped the blow-up but roughened a fast passage and moved
+  // the narrow pore's threshold (docs/results.md, session 10). k ramps with the body force
+  // (cell_run.cpp), as ΔP does.
   double fluid_wall_range_over_d = 0.3;
   double fluid_wall_stiffness_over_load = 10.0;
   // Fluid–membrane barrier (membrane_barrier.hpp): range barrier_range_over_d·d (below the
@@ -53,6 +54,9 @@ struct CouplingOptions {
   // k = barrier_stiffness_over_load · ΔP d (see the fluid–wall one for its value). 0: off.
   double barrier_range_over_d = 0.3;
   double barrier_stiffness_over_load = 10.0;
+  // Floor on both fluid springs (fluid–wall and barrier): k ≥ fluid_spring_floor_over_gs_r0 ·
+  // (G_s/R0) d (see above). Both terms scale with G_s and ΔP together (DESIGN §3 scaling law).
+  double fluid_spring_floor_over_gs_r0 = 75.0;
   // Background pressure p_b = background_over_dp · ΔP (suppresses the tensile instability;
   // it also sets how strongly the particle arrangement resists rearrangement).
   double background_over_dp = 1.0;

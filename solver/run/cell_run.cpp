@@ -41,6 +41,7 @@ nlohmann::json RunOptions::to_json() const {
             {"fluid_wall_stiffness_over_load", coupling.fluid_wall_stiffness_over_load},
             {"barrier_range_over_d", coupling.barrier_range_over_d},
             {"barrier_stiffness_over_load", coupling.barrier_stiffness_over_load},
+            {"fluid_spring_floor_over_gs_r0", coupling.fluid_spring_floor_over_gs_r0},
             {"background_over_dp", coupling.background_over_dp},
             {"membrane_pressure", coupling.membrane_pressure_from_fluid ? "fluid" : "own"},
             {"velocity_margin", coupling.velocity_margin}}}};
@@ -84,9 +85,9 @@ CellRun::CellRun(const CellRun& from, const Scene& scene)
 
 namespace {
 // Safety repulsion of plasma/cytoplasm from the walls, as an extra force (CouplingOptions).
-// `load_factor`: the body force's ramp factor. k is sized from the load ΔP (CouplingOptions), so it
-// ramps with it: lattice points seeded within its range of the taper's slanted walls are eased
-// out instead of kicked (at full k from t = 0 the peak Re at 3 Pa was 0.55, against 0.06).
+// `load_factor`: k's ramp factor (see spring_ramp in CellRun::run): lattice points seeded within its
+// range of the taper's slanted walls are eased out instead of kicked (at full k from t = 0 the
+// peak Re at 3 Pa was 0.55, against 0.06).
 void apply_fluid_wall_repulsion(CellInFunnel& sys, double load_factor) {
   WallRepulsionParams w = sys.fluid_wall;
   w.stiffness_n_per_m *= load_factor;
@@ -120,6 +121,12 @@ RunSummary CellRun::run(double t_max_factor, RunObserver* observer, bool show_pr
   const double tau = scene_.fluid.mu_out_pa_s * r0 / scene_.membrane.gs_n_per_m;
   const double t_max = opt_.t_max_s * t_max_factor;
   const double ramp = warm_ ? 0.0 : opt_.ramp_over_tau * tau;
+  // The fluid–wall spring ramps over the body force's ramp, but never faster than the flow moves
+  // a particle one spacing: the seeded points it eases out then move slower than the flow. For a
+  // 100 × stiff cell 2 τ is 19 µs, and its G_s-sized spring floor (cell_in_funnel.hpp) kicked
+  // them to peak Re 0.20 (0.064 without the floor; session 11). Both times scale as τ; for the
+  // healthy cell d/u_est > 2 τ only below ≈ 3–5 Pa (4.5 ms at 1.7 Pa), far from the taper.
+  const double spring_ramp = warm_ ? 0.0 : std::max(ramp, sys.spacing_m / sys.u_estimate_m_per_s);
   const double sample_dt = opt_.sample_interval_over_tau * tau;
 
   // The first funnel tip downstream of the cell's rearmost vertex (tips at x = n L): for a
@@ -206,7 +213,7 @@ RunSummary CellRun::run(double t_max_factor, RunObserver* observer, bool show_pr
     fluid.equation_of_state();
     fluid.extrapolate_walls();
     if (sys.fluid_wall.range_m > 0)
-      apply_fluid_wall_repulsion(sys, load_factor);
+      apply_fluid_wall_repulsion(sys, spring_ramp > 0 ? std::min(1.0, t / spring_ramp) : 1.0);
     else
       clear_extra_forces(fluid.particles());
     barrier.apply(sys.barrier, sys.x_m, fluid);

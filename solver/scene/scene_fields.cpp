@@ -64,7 +64,7 @@ std::vector<NumericField> make_numeric_fields() {
   // Resolution and driving.
   add("d-over-r0", "particle spacing d / R0 (paper: 0.15) [1]", 1.0, 0.03, 0.6,
       [](Scene& s) -> double& { return s.d_over_r0; });
-  add("dp-pa", "pressure drop over one periodic unit ΔP = ρ g L [Pa]", 1.0, 0.0, 1e4,
+  add("dp-pa", "pressure drop over one periodic unit ΔP = ρ g L [Pa] (> 0: the springs are sized from it)", 1.0, 0.01, 1e4,
       [](Scene& s) -> double& { return s.dp_pa; });
   return f;
 }

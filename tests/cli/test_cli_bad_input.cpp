@@ -46,6 +46,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"too_thin_for_cell", "--t-um 2.5", "", "--t-um"},
         BadInput{"too_thin_for_cell_file", "", "t-um = 2.0\n", "--t-um"},
         BadInput{"bad_choice", "--bending-reference curved", "", "--bending-reference"},
+        BadInput{"zero_pressure", "--dp-pa 0", "", "--dp-pa"},
         BadInput{"bad_wall_velocity", "--wall-velocity cubic", "", "--wall-velocity"}),
     [](const auto& info) { return info.param.name; });
 
