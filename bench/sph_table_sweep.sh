@@ -6,9 +6,11 @@
 # First pressures: the quasi-static d = 0.3 R0 table × 0.85 for a slice's first point, then × the
 # coupled/quasi-static ratio of the nearest point finished so far (--dp-guess-learn; the ratio ran
 # 0.6–1.2 over session 9's points).
-# With the default fluid springs, points whose lowest run is a long blocked one at low ΔP can blow
-# up; stiffer springs (--fluid-wall-stiffness-over-load, --barrier-stiffness-over-load) avoid that
-# but raise ΔP_c in the narrow pore (docs/results.md, session 10): unresolved.
+# Fluid springs: the default k = max(10 ΔP, 75 G_s/R0) d (session 11). With 10 ΔP d alone, points
+# whose lowest run is a long blocked one at low ΔP blew up (session 9); uniformly stiffer springs
+# moved the narrow pore's ΔP_c (session 10). docs/results.md, sessions 10–11.
+# --tol 0.1: ΔP_c is the final bracket's midpoint, the bracket no finer than the threshold band
+# (± 3.6 % at T 2.6, w 2.4 µm; docs/model.md).
 # Usage: [PCRIT=path/to/pcrit] [DB=…] bench/sph_table_sweep.sh KAPPA_LIST TAG [extra sweep options]
 #   e.g. bench/sph_table_sweep.sh 2e-19 k2     (one process per κ slice; two fit on two cores)
 #   the whole grid, for the table, once every point is stored:

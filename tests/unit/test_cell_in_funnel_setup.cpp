@@ -2,6 +2,7 @@
 // the membrane particles carrying the fluid shell they replace, the repulsion range rule.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "solver/coupling/cell_in_funnel.hpp"
@@ -60,6 +61,35 @@ TEST(CellInFunnelSetup, RepulsionRangeIsTheSameInThinAndThickChannels) {
     EXPECT_DOUBLE_EQ(build_cell_in_funnel(s, CouplingOptions{})->wall.range_m, 0.1e-6) << "T = " << t_um;
   }
   EXPECT_DOUBLE_EQ(MembraneWallRule{}.range_m(0.08e-6), 0.08e-6);
+}
+
+TEST(CellInFunnelSetup, FluidSpringsAreSizedFromTheLoadWithAGsFloor) {
+  // k = max(10 ΔP, 75 G_s/R0) d for the fluid–wall spring and the barrier: the load term above
+  // ΔP = 7.5 G_s/R0 (9.6 Pa for G_s = 5 µN/m, R0 = 3.9 µm), the floor below; both double when G_s
+  // and ΔP do (scaling law).
+  Scene s;
+  s.d_over_r0 = 0.3;
+  const double d = s.spacing_m();
+  const double floor_pa = 75.0 * 5e-6 / 3.9e-6;  // 96.15 Pa
+  ASSERT_DOUBLE_EQ(s.membrane.gs_n_per_m, 5e-6);
+  ASSERT_DOUBLE_EQ(s.membrane.shape.r0_m, 3.9e-6);
+  const CouplingOptions o;
+  auto sys = build_cell_in_funnel(s, o);
+  for (double dp : {40.0, 9.0, 2.0}) {
+    set_driving_pressure(*sys, s.membrane, o, dp);
+    const double expected = std::max(10.0 * dp, floor_pa) * d;
+    EXPECT_NEAR(sys->fluid_wall.stiffness_n_per_m, expected, 1e-12 * expected) << dp << " Pa";
+    EXPECT_NEAR(sys->barrier.stiffness_n_per_m, expected, 1e-12 * expected) << dp << " Pa";
+  }
+  const double k_low = sys->fluid_wall.stiffness_n_per_m;  // at 2 Pa: the floor
+  MembraneParams stiff = s.membrane;
+  stiff.gs_n_per_m *= 2;
+  set_driving_pressure(*sys, stiff, o, 4.0);
+  EXPECT_NEAR(sys->fluid_wall.stiffness_n_per_m, 2 * k_low, 1e-12 * k_low);
+  CouplingOptions none = o;
+  none.fluid_spring_floor_over_gs_r0 = 0;
+  set_driving_pressure(*sys, s.membrane, none, 2.0);
+  EXPECT_NEAR(sys->barrier.stiffness_n_per_m, 20.0 * d, 1e-12);
 }
 
 }  // namespace
