@@ -20,6 +20,9 @@ void add_run_options(CLI::App* sub, RunOptions& r) {
       ->check(CLI::Range(1e-4, 100.0))->capture_default_str()->group(g);
   sub->add_option("--ramp-over-tau", r.ramp_over_tau, "body-force ramp time [τ = μ_out R0/G_s]")
       ->check(CLI::Range(0.0, 100.0))->capture_default_str()->group(g);
+  sub->add_option("--fluid-wall-spring-ramp", r.ramp_fluid_wall_spring,
+                  "ramp the fluid–wall spring over max(body-force ramp, d/u_est) (true), or full k from t = 0 (false)")
+      ->capture_default_str()->group(g);
   sub->add_option("--block-window-over-tau", r.block_window_over_tau,
                   "window over which a stopped cell is judged blocked [τ]")
       ->check(CLI::Range(1.0, 1000.0))->capture_default_str()->group(g);

@@ -18,6 +18,7 @@ namespace pcrit {
 nlohmann::json RunOptions::to_json() const {
   return {{"t_max_s", t_max_s},
           {"ramp_over_tau", ramp_over_tau},
+          {"ramp_fluid_wall_spring", ramp_fluid_wall_spring},
           {"block_window_over_tau", block_window_over_tau},
           {"block_displacement_over_r0", block_displacement_over_r0},
           {"sample_interval_over_tau", sample_interval_over_tau},
@@ -85,12 +86,12 @@ CellRun::CellRun(const CellRun& from, const Scene& scene)
 
 namespace {
 // Safety repulsion of plasma/cytoplasm from the walls, as an extra force (CouplingOptions).
-// `load_factor`: k's ramp factor (see spring_ramp in CellRun::run): lattice points seeded within its
-// range of the taper's slanted walls are eased out instead of kicked (at full k from t = 0 the
+// `stiffness_factor`: k's ramp factor (see spring_ramp in CellRun::run): lattice points seeded within
+// its range of the taper's slanted walls are eased out instead of kicked (at full k from t = 0 the
 // peak Re at 3 Pa was 0.55, against 0.06).
-void apply_fluid_wall_repulsion(CellInFunnel& sys, double load_factor) {
+void apply_fluid_wall_repulsion(CellInFunnel& sys, double stiffness_factor) {
   WallRepulsionParams w = sys.fluid_wall;
-  w.stiffness_n_per_m *= load_factor;
+  w.stiffness_n_per_m *= stiffness_factor;
   sph::Particles& p = sys.fluid->particles();
   const std::size_t n = p.size();
 #pragma omp parallel for schedule(static)
@@ -103,6 +104,9 @@ void apply_fluid_wall_repulsion(CellInFunnel& sys, double load_factor) {
     p.fz_ext[i] = f.z();
   }
 }
+
+// Linear ramp from 0 at t = 0 to 1 at t = ramp (1 throughout when ramp = 0).
+double ramp_factor(double t, double ramp) { return ramp > 0 ? std::min(1.0, t / ramp) : 1.0; }
 
 void clear_extra_forces(sph::Particles& p) {
   std::fill(p.fx_ext.begin(), p.fx_ext.end(), 0.0);
@@ -126,7 +130,9 @@ RunSummary CellRun::run(double t_max_factor, RunObserver* observer, bool show_pr
   // 100 × stiff cell 2 τ is 19 µs, and its G_s-sized spring floor (cell_in_funnel.hpp) kicked
   // them to peak Re 0.20 (0.064 without the floor; session 11). Both times scale as τ; for the
   // healthy cell d/u_est > 2 τ only below ≈ 3–5 Pa (4.5 ms at 1.7 Pa), far from the taper.
-  const double spring_ramp = warm_ ? 0.0 : std::max(ramp, sys.spacing_m / sys.u_estimate_m_per_s);
+  // Without the ramp (ramp_fluid_wall_spring false) the spring is at full k from t = 0, as in session 9.
+  const double spring_ramp =
+      warm_ || !opt_.ramp_fluid_wall_spring ? 0.0 : std::max(ramp, sys.spacing_m / sys.u_estimate_m_per_s);
   const double sample_dt = opt_.sample_interval_over_tau * tau;
 
   // The first funnel tip downstream of the cell's rearmost vertex (tips at x = n L): for a
@@ -206,14 +212,13 @@ RunSummary CellRun::run(double t_max_factor, RunObserver* observer, bool show_pr
       next_sample += sample_dt;
       if (outcome != Outcome::Undecided || t >= t_max) break;
     }
-    const double load_factor = ramp > 0 ? std::min(1.0, t / ramp) : 1.0;
-    fluid.set_body_force_factor(load_factor);
+    fluid.set_body_force_factor(ramp_factor(t, ramp));
     // (1)–(4) fluid rates on every particle, membrane particles included.
     fluid.update_neighbours();
     fluid.equation_of_state();
     fluid.extrapolate_walls();
     if (sys.fluid_wall.range_m > 0)
-      apply_fluid_wall_repulsion(sys, spring_ramp > 0 ? std::min(1.0, t / spring_ramp) : 1.0);
+      apply_fluid_wall_repulsion(sys, ramp_factor(t, spring_ramp));
     else
       clear_extra_forces(fluid.particles());
     barrier.apply(sys.barrier, sys.x_m, fluid);

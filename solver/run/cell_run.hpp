@@ -18,6 +18,7 @@ namespace pcrit {
 struct RunOptions {
   double t_max_s = 0.4;                      // simulated time limit (then "undecided")
   double ramp_over_tau = 2.0;                // body force ramps linearly from 0 over this time
+  bool ramp_fluid_wall_spring = true;        // the fluid–wall spring ramps too (session 10); false: full k at t = 0
   double block_window_over_tau = 20.0;       // "stopped" is judged over this window
   double block_displacement_over_r0 = 0.01;  // centre displacement over the window below this → stopped
   double sample_interval_over_tau = 0.25;    // trajectory sampling and outcome checks

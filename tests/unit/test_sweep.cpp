@@ -7,6 +7,7 @@
 #include "solver/common/errors.hpp"
 #include "solver/common/interrupt.hpp"
 #include "solver/critical/critical_pressure.hpp"
+#include "solver/run/cell_run.hpp"
 
 namespace pcrit {
 namespace {
@@ -225,6 +226,14 @@ TEST(CriticalPressure, KeyChangesWithRunOptionsAndScene) {
   EXPECT_EQ(k, evaluation_key(p, r1));
   p.d_over_r0 = 0.3;
   EXPECT_NE(k, evaluation_key(p, r1));
+}
+
+// A run with the fluid–wall spring at full k from t = 0 is another run (session 12: the ramp moves ΔP_c).
+TEST(CriticalPressure, KeyHoldsTheFluidWallSpringRamp) {
+  RunOptions ramped, unramped;
+  unramped.ramp_fluid_wall_spring = false;
+  const Scene s;
+  EXPECT_NE(evaluation_key(s, ramped.to_json()), evaluation_key(s, unramped.to_json()));
 }
 
 }  // namespace
