@@ -26,6 +26,7 @@ Command register_fit(CLI::App& app) {
   auto data_path = std::make_shared<std::string>();
   auto png_path = std::make_shared<std::string>();
   auto method = std::make_shared<std::string>("both");
+  auto model_cv = std::make_shared<double>(0.0);
   add_scene_options(sub, scene);
   add_json_option(sub, *json_path);
   add_model_options(sub, choice, {"surrogate", "sph", "quasi-static"}, false);
@@ -36,11 +37,16 @@ Command register_fit(CLI::App& app) {
   sub->add_option("--method", *method, "optimiser: ceres (covariance intervals), nlopt (DIRECT-L then BOBYQA) or both")
       ->check(CLI::IsMember({"ceres", "nlopt", "both"}))
       ->capture_default_str();
+  sub->add_option("--model-cv", *model_cv,
+                  "relative error of the model's ΔP_c, added in quadrature to every sigma_pa (both models' fits "
+                  "and WRSS use the widened σ); for the coupled SPH table, its threshold band (docs/model.md)")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
   sub->add_option("--png", *png_path, "plot of data against the fitted model and Young–Laplace (PNG via gnuplot)");
-  return {sub, [scene, choice, json_path, data_path, png_path, method]() {
+  return {sub, [scene, choice, json_path, data_path, png_path, method, model_cv]() {
             const auto t0 = std::chrono::steady_clock::now();
             validate_scene(*scene);
-            const auto data = calib::load_measurements(*data_path);
+            const auto data = calib::with_relative_model_error(calib::load_measurements(*data_path), *model_cv);
             if (choice->name == "sph")
               throw InputError(
                   "--model sph: a fit evaluates ΔP_c hundreds of times per data point, each an SPH bisection of "
@@ -90,6 +96,7 @@ Command register_fit(CLI::App& app) {
             nlohmann::json j = {{"model", model->name()},
                                 {"method", *method},
                                 {"data", *data_path},
+                                {"model_cv", *model_cv},
                                 {"r0_m", opt.r0_m},
                                 {"groups", groups},
                                 {"png", plotted ? *png_path : std::string()}};

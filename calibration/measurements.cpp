@@ -1,5 +1,6 @@
 #include "calibration/measurements.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 
@@ -49,6 +50,11 @@ std::vector<std::pair<std::string, std::vector<Measurement>>> group_measurements
     it->second.push_back(m);
   }
   return groups;
+}
+
+std::vector<Measurement> with_relative_model_error(std::vector<Measurement> data, double cv) {
+  for (auto& m : data) m.sigma_pa = std::hypot(m.sigma_pa, cv * m.dp_c_pa);
+  return data;
 }
 
 void write_measurements(const std::string& path, const std::vector<Measurement>& data,

@@ -126,6 +126,26 @@ TEST(CalibrationCli, FitWritesTheKeysScriptsRelyOn) {
   EXPECT_TRUE(std::ifstream(tmp("fit.png")).good());
 }
 
+// A model error widens the G_s interval and is recorded; the estimate stays near the truth.
+TEST(CalibrationCli, FitModelCvWidensTheIntervals) {
+  const std::string fit = "fit" + table() + " --data " + src("data/measured/synthetic_example.csv") + " --method ceres";
+  ASSERT_EQ(run(fit + " --json " + tmp("fit_cv0.json")).rc, 0);
+  const CliRun r = run(fit + " --model-cv 0.15 --json " + tmp("fit_cv15.json"));
+  ASSERT_EQ(r.rc, 0) << r.out;
+  const auto a = read_json(tmp("fit_cv0.json")), b = read_json(tmp("fit_cv15.json"));
+  EXPECT_DOUBLE_EQ(b["model_cv"].get<double>(), 0.15);
+  for (int k = 0; k < 3; ++k) {
+    const auto& ga = a["groups"][k];
+    const auto& gb = b["groups"][k];
+    const double wa = ga["gs_ci95_n_per_m"][1].get<double>() - ga["gs_ci95_n_per_m"][0].get<double>();
+    const double wb = gb["gs_ci95_n_per_m"][1].get<double>() - gb["gs_ci95_n_per_m"][0].get<double>();
+    EXPECT_GT(wb, 1.5 * wa) << ga["group"];
+    EXPECT_LT(gb["wrss_model"].get<double>(), ga["wrss_model"].get<double>()) << ga["group"];
+    EXPECT_NEAR(gb["gs_n_per_m"].get<double>() / ga["gs_n_per_m"].get<double>(), 1.0, 0.05) << ga["group"];
+  }
+  EXPECT_EQ(run(fit + " --model-cv 2").rc, 2);
+}
+
 TEST(CalibrationCli, YoungLaplaceFitsTensionPerGroup) {
   const CliRun r = run("young-laplace --data " + src("data/measured/synthetic_example.csv") + " --json " + tmp("ylfit.json"));
   ASSERT_EQ(r.rc, 0) << r.out;

@@ -40,6 +40,19 @@ TEST(Measurements, LoadsAndGroupsInOrder) {
   EXPECT_EQ(g[1].first, "ring");
 }
 
+TEST(Measurements, ModelErrorIsAddedInQuadrature) {
+  std::vector<Measurement> data(2);
+  data[0].dp_c_pa = 4.0;
+  data[0].sigma_pa = 0.3;
+  data[1].dp_c_pa = 12.0;
+  data[1].sigma_pa = 0.5;
+  const auto widened = with_relative_model_error(data, 0.1);
+  EXPECT_DOUBLE_EQ(widened[0].sigma_pa, 0.5);  // √(0.3² + 0.4²)
+  EXPECT_DOUBLE_EQ(widened[1].sigma_pa, 1.3);  // √(0.5² + 1.2²)
+  EXPECT_DOUBLE_EQ(widened[1].dp_c_pa, 12.0);
+  EXPECT_DOUBLE_EQ(with_relative_model_error(data, 0.0)[0].sigma_pa, 0.3);
+}
+
 TEST(Measurements, BadRowsNameLineAndColumn) {
   EXPECT_NE(error_of(kHead + "3.0,2.4,4.56,0.3,h,s\n3.0,abc,4.56,0.3,h,s\n").find("line 3 column 'w_um'"), std::string::npos);
   EXPECT_NE(error_of(kHead + "3.0,2.4,-1,0.3,h,s\n").find("line 2 column 'dp_c_pa'"), std::string::npos);
