@@ -228,7 +228,8 @@ TEST(CriticalPressure, KeyChangesWithRunOptionsAndScene) {
   EXPECT_NE(k, evaluation_key(p, r1));
 }
 
-// A run with the fluid–wall spring at full k from t = 0 is another run (session 12: the ramp moves ΔP_c).
+// A run with the fluid–wall spring at full k from t = 0 is another run (session 12: the ramp flips single
+// outcomes inside the threshold band).
 TEST(CriticalPressure, KeyHoldsTheFluidWallSpringRamp) {
   RunOptions ramped, unramped;
   unramped.ramp_fluid_wall_spring = false;
