@@ -1,5 +1,6 @@
 #include "calibration/table_from_store.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <map>
 
@@ -23,10 +24,14 @@ std::string label(const json& scene) {
 }
 
 // What a point's ΔP_c depends on besides its coordinates. The first pressure and the bracket's
-// growth factor only change the path of the bisection, not what it converges to.
+// growth factor only change the path of the bisection, not what it converges to. The number of
+// undecided retries only bounds how long a run is watched (t_max, 2 t_max, 4 t_max, … with the
+// same growth): a point that converged with fewer retries had every run decided within the
+// shorter watch, and a run's trajectory does not depend on the watch (CellRun), so more retries
+// would have given the same runs and the same ΔP_c. The retries are reported, not compared.
 json configuration(json evaluation, json bisection) {
   for (const char* a : kAxes) evaluation["scene"].erase(a);
-  for (const char* k : {"evaluation_key", "initial_dp_pa", "expand_factor"}) bisection.erase(k);
+  for (const char* k : {"evaluation_key", "initial_dp_pa", "expand_factor", "undecided_retries"}) bisection.erase(k);
   evaluation["bisection"] = std::move(bisection);
   return evaluation;
 }
@@ -85,6 +90,7 @@ TableFromStore table_from_store(const std::vector<StoredCriticalRow>& rows, cons
   }
 
   TableFromStore out;
+  std::map<int, std::vector<std::string>> by_retries;  // undecided retries of the rows used → their points
   std::vector<CriticalPressureSample> samples;
   std::string missing;
   int n_missing = 0;
@@ -107,6 +113,8 @@ TableFromStore table_from_store(const std::vector<StoredCriticalRow>& rows, cons
       out.notes.push_back(label(pt.scene) + ": " + std::to_string(pt.converged.size()) + " converged results (" + values +
                           " Pa), the latest used");
     }
+    const json used_bisection = json::parse(use.bisection_json);
+    by_retries[used_bisection.value("undecided_retries", -1)].push_back(label(pt.scene));
     const json& s = pt.scene;
     samples.push_back({s["t-um"].get<double>() * 1e-6, s["w-um"].get<double>() * 1e-6, s["gs-n-per-m"].get<double>(),
                        s["kappa-j"].get<double>(), use.result.dp_c_pa});
@@ -114,7 +122,8 @@ TableFromStore table_from_store(const std::vector<StoredCriticalRow>& rows, cons
   if (n_missing > 0)
     throw NumericalError("table_point_failed", n_missing,
                          std::to_string(n_missing) + " point(s) have no converged result; no table written (rerun them, "
-                                                     "e.g. `pcrit sweep` over that one point with another --dp-guess-pa and the same --db):" +
+                                                     "e.g. `pcrit sweep` over that one point with the same options and --db, and another --dp-guess-pa or, "
+                                                     "if undecided, more --undecided-retries):" +
                              missing);
   out.points = static_cast<int>(samples.size());
 
@@ -123,6 +132,19 @@ TableFromStore table_from_store(const std::vector<StoredCriticalRow>& rows, cons
       config0.value(json::json_pointer("/run/model"), std::string()) == "sph-membrane",
       config0["scene"]["d-over-r0"].get<double>(), config0["bisection"]["rel_tol"].get<double>(), r0_m,
       config0.value("code_version", "unknown"), command);
+  if (by_retries.size() > 1) {
+    // Name the points of every count but the most common one, which is the table's own.
+    const auto common = std::max_element(by_retries.begin(), by_retries.end(), [](const auto& a, const auto& b) {
+      return a.second.size() < b.second.size();
+    });
+    for (const auto& [retries, labels] : by_retries) {
+      if (retries == common->first) continue;
+      std::string named;
+      for (const auto& l : labels) named += (named.empty() ? "" : ", ") + l;
+      out.notes.push_back("undecided retries " + std::to_string(retries) + " at " + named + " (most points: " +
+                          std::to_string(common->first) + ")");
+    }
+  }
   std::string notes;
   for (const auto& n : out.notes) notes += (notes.empty() ? "" : "; ") + n;
   if (!notes.empty()) provenance["notes"] = notes;

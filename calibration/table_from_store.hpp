@@ -3,8 +3,10 @@
 // binary reads it: the points carry their own scene, run options and code version, so the
 // table's provenance is the runs', not the reader's. One configuration per table: points that
 // differ in anything but T, w, G_s and κ (resolution, run options, tolerance, code version)
-// are refused. A point that was rerun after a failure (e.g. from another first pressure) is
-// taken from its converged result, and the table says so.
+// are refused. A point that was rerun after a failure (e.g. from another first pressure, or
+// with more undecided retries) is taken from its converged result, and the table says so.
+// The undecided retries are not part of the configuration (table_from_store.cpp says why);
+// points that used another number than most are named in the notes.
 #include <string>
 #include <vector>
 

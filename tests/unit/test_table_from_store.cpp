@@ -13,12 +13,14 @@ namespace {
 using nlohmann::json;
 
 StoredCriticalRow row(double t_um, double w_um, double kappa_j, double dp_c_pa, bool converged,
-                      double d_over_r0 = 0.3, double initial_dp_pa = 3.0) {
+                      double d_over_r0 = 0.3, double initial_dp_pa = 3.0, int undecided_retries = 1,
+                      double t_max_growth = 2.0) {
   const json scene = {{"t-um", t_um},      {"w-um", w_um},           {"gs-n-per-m", 5e-6}, {"kappa-j", kappa_j},
                       {"r0-um", 3.9},      {"d-over-r0", d_over_r0}, {"density-scale", 7.5}};
   const json evaluation = {{"scene", scene}, {"run", {{"model", "sph-membrane"}}}, {"code_version", "src:abc"}};
   const json bisection = {{"evaluation_key", "e"}, {"rel_tol", 0.1}, {"initial_dp_pa", initial_dp_pa},
-                          {"expand_factor", 1.2}};
+                          {"expand_factor", 1.2},    {"undecided_retries", undecided_retries},
+                          {"t_max_growth", t_max_growth}};
   StoredCriticalRow r;
   r.bisection_json = bisection.dump();
   r.evaluation_json = evaluation.dump();
@@ -58,6 +60,32 @@ TEST(TableFromStore, RetriedPointsAreTakenFromTheirConvergedResultAndNamed) {
   EXPECT_EQ(t.table.provenance.at("resolution"), "d/R0 = 0.300, bisection tol 0.100");
   EXPECT_NE(t.table.provenance.at("source").find("SPH"), std::string::npos);
   EXPECT_NE(t.table.provenance.at("notes").find("T 4 µm, w 2.4 µm"), std::string::npos);
+}
+
+// A point left undecided with one retry and rerun with two (t_max, 2 t_max, 4 t_max) belongs to
+// the table: the others' runs all ended within the shorter watch. A different growth of t_max
+// is another sequence of watches and stays refused.
+TEST(TableFromStore, MoreUndecidedRetriesAtOnePointAreNamedNotRefused) {
+  std::vector<StoredCriticalRow> rows = grid();
+  StoredCriticalRow undecided = row(4.0, 3.2, 4e-19, 0.0, false);
+  undecided.result.status = "undecided";
+  rows.insert(rows.end() - 1, undecided);
+  rows.back() = row(4.0, 3.2, 4e-19, 3.0, true, 0.3, 1.6, 2);
+  const TableFromStore t = table_from_store(rows, "c");
+  EXPECT_EQ(t.points, 8);
+  ASSERT_EQ(t.notes.size(), 2u);
+  EXPECT_EQ(t.notes[0], "T 4 µm, w 3.2 µm, G_s 5e-06 N/m, κ 4e-19 J: converged on a rerun after undecided");
+  EXPECT_EQ(t.notes[1], "undecided retries 2 at T 4 µm, w 3.2 µm, G_s 5e-06 N/m, κ 4e-19 J (most points: 1)");
+  EXPECT_NEAR(t.table.at(1, 1, 1), 3.0 / (5e-6 / 3.9e-6), 1e-9);
+
+  rows.back() = row(4.0, 3.2, 4e-19, 3.0, true, 0.3, 1.6, 2, 3.0);
+  try {
+    table_from_store(rows, "c");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("/bisection/t_max_growth is 2.0 at one point and 3.0"), std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(TableFromStore, APointWithoutAConvergedResultIsANumericalFailure) {
