@@ -59,10 +59,6 @@ CriticalResult critical_pressure(const Scene& scene, const CriticalOptions& opti
   std::string inputs;
   const std::string key = evaluation_key(scene, factory.run_options, &inputs);
   store.describe_key(key, inputs);
-  if (options.use_cache) {
-    CachedEvaluator cached(*inner, store, key);
-    return bisect_critical_pressure(cached, b, on_evaluation);
-  }
   // --no-cache: run every evaluation, but still record what ran.
   class Recording : public OutcomeEvaluator {
    public:
@@ -80,7 +76,31 @@ CriticalResult critical_pressure(const Scene& scene, const CriticalOptions& opti
     ResultStore& s_;
     const std::string& k_;
   } recording(*inner, store, key);
-  return bisect_critical_pressure(recording, b, on_evaluation);
+  CachedEvaluator cached(*inner, store, key);
+  OutcomeEvaluator& evaluator = options.use_cache ? static_cast<OutcomeEvaluator&>(cached) : recording;
+
+  // The finished point is stored too, under its bisection's key, whichever command ran it: a
+  // sweep finds it there on resume, and `pcrit table` reads it. A run that blew up is stored
+  // as the point's failure, with the bracket reached, before the error goes on.
+  std::string point_inputs;
+  const std::string point_key = critical_key(key, b, &point_inputs);
+  const auto t0 = std::chrono::steady_clock::now();
+  CriticalResult so_far;
+  try {
+    const CriticalResult r = bisect_critical_pressure(evaluator, b, [&](const Evaluation& ev, const CriticalResult& s) {
+      so_far.lo_pa = s.lo_pa;
+      so_far.hi_pa = s.hi_pa;
+      so_far.evaluations.push_back(ev);
+      if (on_evaluation) on_evaluation(ev, s);
+    });
+    store.store_critical(point_key, point_inputs, r, seconds_since(t0));
+    return r;
+  } catch (const NumericalError& e) {
+    so_far.converged = false;
+    so_far.status = std::string("numerical_failure (") + e.what() + ")";
+    store.store_critical(point_key, point_inputs, so_far, seconds_since(t0));
+    throw;
+  }
 }
 
 std::vector<SweepPointResult> run_sweep(const std::vector<GridPoint>& points, const CriticalOptions& options,
@@ -95,8 +115,7 @@ std::vector<SweepPointResult> run_sweep(const std::vector<GridPoint>& points, co
     validate_scene(p.scene);
     const BisectionOptions b = effective_bisection(p.scene, options);
     const std::string ekey = evaluation_key(p.scene, factory.run_options);
-    std::string inputs;
-    const std::string ckey = critical_key(ekey, b, &inputs);
+    const std::string ckey = critical_key(ekey, b, nullptr);
     SweepPointResult r{p, 0, 0, 0, false, "", 0, 0, false};
     std::optional<StoredCritical> stored;
     if (options.use_cache) stored = ResultStore(options.db_path).find_critical(ckey);
@@ -120,8 +139,9 @@ std::vector<SweepPointResult> run_sweep(const std::vector<GridPoint>& points, co
           if (on_evaluation) on_evaluation(ev, so_far);
         });
       } catch (const NumericalError& e) {
-        // A run that blew up ends its point, not the sweep: the other points still run, and the
-        // failure is stored (with the bracket reached) so that a resumed sweep does not repeat it.
+        // A run that blew up ends its point, not the sweep: the other points still run.
+        // critical_pressure stored the failure (with the bracket reached), so that a resumed
+        // sweep does not repeat it.
         c.converged = false;
         c.status = std::string("numerical_failure (") + e.what() + ")";
       }
@@ -132,7 +152,6 @@ std::vector<SweepPointResult> run_sweep(const std::vector<GridPoint>& points, co
       r.converged = c.converged;
       r.status = c.status;
       r.evaluations = static_cast<int>(c.evaluations.size());
-      ResultStore(options.db_path).store_critical(ckey, inputs, c, r.wall_s);
     }
     out.push_back(r);
     if (on_point) on_point(r, i, total);

@@ -35,6 +35,9 @@ struct CriticalOptions {
 // the code version. The inputs it hashes are returned in `inputs_json` if given.
 std::string evaluation_key(const Scene& scene, const nlohmann::json& run_options, std::string* inputs_json = nullptr);
 
+// With a database, the evaluations and the finished point (converged, undecided, or the
+// numerical failure that ended it, before the error is rethrown) are stored; a sweep resumes
+// from the points, `pcrit table` reads them.
 CriticalResult critical_pressure(const Scene& scene, const CriticalOptions& options, const EvaluatorFactory& factory,
                                  const EvaluationCallback& on_evaluation = {});
 

@@ -201,6 +201,48 @@ TEST(Sweep, APointThatBlowsUpIsStoredAndTheOthersStillRun) {
   EXPECT_EQ(again[0].status, r[0].status);
 }
 
+// One point's ΔP_c found outside a sweep is stored as a finished point: a sweep over that point
+// finds it without running, and the database's rows (what `pcrit table` reads) hold it. A
+// point whose run blew up is stored as its failure, and the error still reaches the caller.
+TEST(CriticalPressure, TheFinishedPointIsStoredForSweepsAndTables) {
+  const std::string db = temp_db("critical_point.db");
+  CriticalOptions o;
+  o.db_path = db;
+  Counter a;
+  const CriticalResult one = critical_pressure(Scene{}, o, standin_factory(a));
+  ASSERT_TRUE(one.converged);
+  const auto rows = ResultStore(db).critical_rows();
+  ASSERT_EQ(rows.size(), 1u);
+  EXPECT_DOUBLE_EQ(rows[0].result.dp_c_pa, one.dp_c_pa);
+  EXPECT_NE(rows[0].evaluation_json.find("standin"), std::string::npos);
+  Counter b;
+  const auto swept = run_sweep({GridPoint{Scene{}, {}}}, o, standin_factory(b));
+  EXPECT_EQ(b.runs, 0);
+  EXPECT_TRUE(swept.at(0).from_store);
+  EXPECT_DOUBLE_EQ(swept.at(0).dp_c_pa, one.dp_c_pa);
+
+  class Fragile : public OutcomeEvaluator {
+   public:
+    Evaluation evaluate(double dp, double) override {
+      if (dp > 1.0) throw NumericalError("mach", 7, "too fast");
+      Evaluation e;
+      e.outcome = Outcome::Blocked;
+      return e;
+    }
+  };
+  EvaluatorFactory f;
+  f.make = [](const Scene&) { return std::make_unique<Fragile>(); };
+  f.run_options = {{"model", "fragile"}};
+  o.initial_guess_pa = [](const Scene&) { return 0.8; };
+  EXPECT_THROW(critical_pressure(Scene{}, o, f), NumericalError);
+  const auto after = ResultStore(db).critical_rows();
+  ASSERT_EQ(after.size(), 2u);
+  EXPECT_FALSE(after[1].result.converged);
+  EXPECT_NE(after[1].result.status.find("numerical_failure ("), std::string::npos) << after[1].result.status;
+  EXPECT_NE(after[1].result.status.find("mach"), std::string::npos) << after[1].result.status;
+  EXPECT_DOUBLE_EQ(after[1].result.lo_pa, 0.8);  // the blocked run before the failure
+}
+
 TEST(CriticalPressure, NoCacheRunsAgain) {
   const std::string db = temp_db("nocache.db");
   CriticalOptions o;
