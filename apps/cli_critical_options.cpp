@@ -34,7 +34,7 @@ void add_critical_options(CLI::App* sub, CriticalCliOptions& c) {
   sub->add_option("--dp-max-pa", c.critical.bisection.max_dp_pa, "highest pressure the bracket may expand to [Pa]")
       ->check(CLI::Range(1e-3, 1e5))->capture_default_str()->group(g);
   sub->add_option("--undecided-retries", c.critical.bisection.undecided_retries,
-                  "reruns of an undecided pressure, each with t_max doubled")
+                  "times an undecided run is watched again, each time to twice the t_max before (the coupled run goes on where it stopped)")
       ->check(CLI::Range(0, 5))->capture_default_str()->group(g);
   sub->add_flag("--warm-start", c.coupled.warm_start,
                 "start runs above the highest blocked pressure from its blocked state")->group(g);

@@ -9,6 +9,8 @@
 # Fluid springs: the default k = max(10 ΔP, 75 G_s/R0) d (session 11). With 10 ΔP d alone, points
 # whose lowest run is a long blocked one at low ΔP blew up (session 9); uniformly stiffer springs
 # moved the narrow pore's ΔP_c (session 10). docs/results.md, sessions 10–11.
+# --undecided-retries 1: the table's configuration (the default before session 14); its slow
+# points are rerun with 2 (data/sweeps/README.md).
 # --tol 0.1: ΔP_c is the final bracket's midpoint, the bracket no finer than the threshold band
 # (± 3.6 % at T 2.6, w 2.4 µm; docs/model.md).
 # Usage: [PCRIT=path/to/pcrit] [DB=…] bench/sph_table_sweep.sh KAPPA_LIST TAG [extra sweep options]
@@ -24,7 +26,7 @@ tag=$2
 shift 2
 mkdir -p "$(dirname "$DB")" build/sph_table
 OMP_NUM_THREADS=${OMP_NUM_THREADS:-1} OMP_WAIT_POLICY=PASSIVE "$PCRIT" sweep --config data/scenes/wu2015.toml \
-  --method sph --d-over-r0 0.3 --mu-in-pa-s 1.2e-3 --density-scale 7.5 --t-max-s 0.5 --tol 0.1 \
+  --method sph --d-over-r0 0.3 --mu-in-pa-s 1.2e-3 --density-scale 7.5 --t-max-s 0.5 --undecided-retries 1 --tol 0.1 \
   --dp-guess-table data/surrogate/quasi_static_d03.csv --dp-guess-scale 0.85 --dp-guess-learn --expand-factor 1.2 \
   --grid "kappa_j=$kappa t_um=2.6,3.3,4.0 w_um=2.4,2.8,3.2" --db "$DB" \
   --csv build/sph_table/sph_$tag.csv --json build/sph_table/sph_$tag.json "$@"

@@ -23,7 +23,10 @@ struct BisectionOptions {
   double expand_factor = 2.0;
   double min_dp_pa = 0.01;
   double max_dp_pa = 1000.0;
-  int undecided_retries = 1;
+  // Three retries watch a run up to 8 t_max. The coupled run goes on from where it stopped, so
+  // a retry costs only the time the run still needs. Passage times grow like 1/ΔP: at T 4.0,
+  // w 3.2 µm, 1.07 Pa passed at 1.22 s, beyond the 2 × 0.5 s one retry gave (session 14).
+  int undecided_retries = 3;
   double t_max_growth = 2.0;
   int max_evaluations = 60;
 };
