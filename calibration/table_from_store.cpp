@@ -133,7 +133,8 @@ TableFromStore table_from_store(const std::vector<StoredCriticalRow>& rows, cons
       config0["scene"]["d-over-r0"].get<double>(), config0["bisection"]["rel_tol"].get<double>(), r0_m,
       config0.value("code_version", "unknown"), command);
   if (by_retries.size() > 1) {
-    // Name the points of every count but the most common one, which is the table's own.
+    // Name the points of every count but the most common one. The table stands for the largest
+    // count (configuration() says why); the common one is what a reader checks the others against.
     const auto common = std::max_element(by_retries.begin(), by_retries.end(), [](const auto& a, const auto& b) {
       return a.second.size() < b.second.size();
     });

@@ -25,6 +25,9 @@ BisectionOptions effective_bisection(const Scene& scene, const CriticalOptions& 
   return b;
 }
 
+// How a point that ended in a blown-up run is stored and reported.
+std::string failure_status(const NumericalError& e) { return std::string("numerical_failure (") + e.what() + ")"; }
+
 std::string critical_key(const std::string& eval_key, const BisectionOptions& b, std::string* inputs) {
   const nlohmann::json j = {{"evaluation_key", eval_key},
                             {"rel_tol", b.rel_tol},
@@ -97,7 +100,7 @@ CriticalResult critical_pressure(const Scene& scene, const CriticalOptions& opti
     return r;
   } catch (const NumericalError& e) {
     so_far.converged = false;
-    so_far.status = std::string("numerical_failure (") + e.what() + ")";
+    so_far.status = failure_status(e);
     store.store_critical(point_key, point_inputs, so_far, seconds_since(t0));
     throw;
   }
@@ -143,7 +146,7 @@ std::vector<SweepPointResult> run_sweep(const std::vector<GridPoint>& points, co
         // critical_pressure stored the failure (with the bracket reached), so that a resumed
         // sweep does not repeat it.
         c.converged = false;
-        c.status = std::string("numerical_failure (") + e.what() + ")";
+        c.status = failure_status(e);
       }
       r.wall_s = seconds_since(t0);
       r.dp_c_pa = c.dp_c_pa;
