@@ -13,7 +13,8 @@ Command register_table(CLI::App& app) {
       "Write the surrogate table F = ΔP_c R0/G_s over (T/R0, w/R0, κ̂) from every finished point stored in a sweep "
       "database, for `--model surrogate`. Works with any pcrit binary: the provenance is the stored runs' (code "
       "version, resolution). The points must be of one configuration and fill a full grid; a point that failed and "
-      "was rerun (a `pcrit sweep` over that one point with another --dp-guess-pa and the same --db) is taken from its converged "
+      "was rerun (`pcrit critical`, or `pcrit sweep` over that one point, with another --dp-guess-pa or more "
+      "--undecided-retries and the same --db) is taken from its converged "
       "result and named in the table.");
   auto db = std::make_shared<std::string>();
   auto out = std::make_shared<std::string>();

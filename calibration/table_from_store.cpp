@@ -46,6 +46,7 @@ std::string short_status(const std::string& status) {
 struct Point {
   json scene;
   std::vector<const StoredCriticalRow*> converged;
+  int used_retries = -1;  // undecided retries of the latest converged row (the one used)
   std::vector<std::string> failures;
 };
 }  // namespace
@@ -83,10 +84,12 @@ TableFromStore table_from_store(const std::vector<StoredCriticalRow>& rows, cons
                   s["gs-n-per-m"].get<double>(), s["kappa-j"].get<double>());
     Point& pt = points[key];
     pt.scene = s;
-    if (r.result.converged)
+    if (r.result.converged) {
       pt.converged.push_back(&r);
-    else
+      pt.used_retries = bisection.value("undecided_retries", -1);
+    } else {
       pt.failures.push_back(r.result.status);
+    }
   }
 
   TableFromStore out;
@@ -113,8 +116,7 @@ TableFromStore table_from_store(const std::vector<StoredCriticalRow>& rows, cons
       out.notes.push_back(label(pt.scene) + ": " + std::to_string(pt.converged.size()) + " converged results (" + values +
                           " Pa), the latest used");
     }
-    const json used_bisection = json::parse(use.bisection_json);
-    by_retries[used_bisection.value("undecided_retries", -1)].push_back(label(pt.scene));
+    by_retries[pt.used_retries].push_back(label(pt.scene));
     const json& s = pt.scene;
     samples.push_back({s["t-um"].get<double>() * 1e-6, s["w-um"].get<double>() * 1e-6, s["gs-n-per-m"].get<double>(),
                        s["kappa-j"].get<double>(), use.result.dp_c_pa});
