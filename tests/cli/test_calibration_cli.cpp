@@ -9,6 +9,8 @@
 #include <string>
 #include <sys/wait.h>
 
+#include "calibration/surrogate_table.hpp"
+
 namespace {
 struct CliRun {
   int rc;
@@ -204,4 +206,27 @@ TEST(CalibrationCli, CheckTableReportsHoldoutErrors) {
     EXPECT_LT(a["max_rel_error"].get<double>(), 0.02);
   }
   EXPECT_EQ(run("predict --check-table").rc, 2);
+}
+
+// The shipped SPH table is exactly what its database says: `pcrit table` on a copy of
+// data/sweeps/sph_d03.sqlite writes the same 27 nodes (the copy keeps the repository's file untouched).
+TEST(CalibrationCli, ShippedSphTableIsTheOneItsDatabaseWrites) {
+  const std::string db = tmp("sph_d03_copy.sqlite");
+  {
+    std::ifstream in(src("data/sweeps/sph_d03.sqlite"), std::ios::binary);
+    ASSERT_TRUE(in.good());
+    std::ofstream(db, std::ios::binary) << in.rdbuf();
+  }
+  const CliRun r = run("table --db " + db + " --out " + tmp("sph_d03_rebuilt.csv"));
+  ASSERT_EQ(r.rc, 0) << r.out;
+  const auto shipped = pcrit::calib::load_surrogate_table(src("data/surrogate/sph_d03.csv"));
+  const auto rebuilt = pcrit::calib::load_surrogate_table(tmp("sph_d03_rebuilt.csv"));
+  ASSERT_EQ(shipped.f.size(), 27u);
+  ASSERT_EQ(rebuilt.f.size(), shipped.f.size());
+  for (std::size_t n = 0; n < shipped.f.size(); ++n) EXPECT_NEAR(rebuilt.f[n], shipped.f[n], 1e-8 * shipped.f[n]) << n;
+  EXPECT_EQ(rebuilt.t_hat, shipped.t_hat);
+  EXPECT_EQ(rebuilt.w_hat, shipped.w_hat);
+  EXPECT_EQ(rebuilt.kappa_hat, shipped.kappa_hat);
+  EXPECT_EQ(shipped.provenance.at("code_version"), "src:dd283867e501");
+  EXPECT_EQ(shipped.provenance.at("resolution"), rebuilt.provenance.at("resolution"));
 }
