@@ -3,15 +3,16 @@
 # database, its hold-out error, SYNTHETIC data drawn from it, the fits with the table's threshold band as
 # model error, the Young–Laplace comparison, a design and the iso-stiffness curves.
 # Usage: [DB=data/sweeps/sph_d03.sqlite] [TABLE=data/surrogate/sph_d03.csv] [OUT=docs/data/sph_example]
-#        [MODEL_CV=0.15] bench/sph_table_example.sh [build/pcrit]
-# MODEL_CV: the band of single-run outcomes around ΔP_c at d = 0.3 R0 (± 15–16 %, docs/model.md).
+#        [MODEL_CV=0.17] bench/sph_table_example.sh [build/pcrit]
+# MODEL_CV: the band of single-run outcomes around ΔP_c at d = 0.3 R0 (± 15–16 %, docs/model.md) and the
+# surrogate's error between the nodes (7.9 % rms at 8 off-node points, docs/results.md, session 16), in quadrature.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 PCRIT=${1:-build/pcrit}
 DB=${DB:-data/sweeps/sph_d03.sqlite}
 TABLE=${TABLE:-data/surrogate/sph_d03.csv}
 OUT=${OUT:-docs/data/sph_example}
-MODEL_CV=${MODEL_CV:-0.15}
+MODEL_CV=${MODEL_CV:-0.17}
 mkdir -p "$OUT"
 # The table's own w range (w ≥ 2 d at d = 0.3 R0); T as the grid.
 W_RANGE="2.4 3.2"
