@@ -1,6 +1,6 @@
 #!/bin/sh
 # Off-node SPH points for the surrogate's interpolation error at the table's own spacing (issue 7;
-# docs/results.md, session 16). The table's options (bench/sph_table_sweep.sh) and its binary (src
+# docs/results.md, session 16). The table's options (bench/sph_table_options.sh) and its binary (src
 # dd283867e501, data/sweeps/README.md), a point between the nodes, stored in its own database so that
 # `pcrit table` on the table's database never sees it. First pressure: the surrogate's prediction.
 # Usage: PCRIT=<binary of src dd283867e501> bench/sph_table_offnode.sh T_UM W_UM KAPPA_J DP_GUESS_PA
@@ -10,7 +10,8 @@ PCRIT=${PCRIT:-build/pcrit}
 DB=${DB:-data/sweeps/sph_d03_offnode.sqlite}
 t=$1 w=$2 kappa=$3 guess=$4
 mkdir -p build/sph_table
-OMP_NUM_THREADS=${OMP_NUM_THREADS:-1} OMP_WAIT_POLICY=PASSIVE "$PCRIT" sweep --config data/scenes/wu2015.toml \
-  --method sph --d-over-r0 0.3 --mu-in-pa-s 1.2e-3 --density-scale 7.5 --t-max-s 0.5 --undecided-retries 2 --tol 0.1 \
-  --expand-factor 1.2 --dp-guess-pa "$guess" --grid "kappa_j=$kappa t_um=$t w_um=$w" --db "$DB" \
+. bench/sph_table_options.sh
+# shellcheck disable=SC2086  # SPH_TABLE_OPTIONS is a word list
+OMP_NUM_THREADS=${OMP_NUM_THREADS:-1} OMP_WAIT_POLICY=PASSIVE "$PCRIT" sweep $SPH_TABLE_OPTIONS --undecided-retries 2 \
+  --dp-guess-pa "$guess" --grid "kappa_j=$kappa t_um=$t w_um=$w" --db "$DB" \
   --csv "build/sph_table/offnode_T${t}_w${w}_k${kappa}.csv" --json "build/sph_table/offnode_T${t}_w${w}_k${kappa}.json"

@@ -25,8 +25,9 @@ kappa=$1
 tag=$2
 shift 2
 mkdir -p "$(dirname "$DB")" build/sph_table
-OMP_NUM_THREADS=${OMP_NUM_THREADS:-1} OMP_WAIT_POLICY=PASSIVE "$PCRIT" sweep --config data/scenes/wu2015.toml \
-  --method sph --d-over-r0 0.3 --mu-in-pa-s 1.2e-3 --density-scale 7.5 --t-max-s 0.5 --undecided-retries 1 --tol 0.1 \
-  --dp-guess-table data/surrogate/quasi_static_d03.csv --dp-guess-scale 0.85 --dp-guess-learn --expand-factor 1.2 \
+. bench/sph_table_options.sh
+# shellcheck disable=SC2086  # SPH_TABLE_OPTIONS is a word list
+OMP_NUM_THREADS=${OMP_NUM_THREADS:-1} OMP_WAIT_POLICY=PASSIVE "$PCRIT" sweep $SPH_TABLE_OPTIONS --undecided-retries 1 \
+  --dp-guess-table data/surrogate/quasi_static_d03.csv --dp-guess-scale 0.85 --dp-guess-learn \
   --grid "kappa_j=$kappa t_um=2.6,3.3,4.0 w_um=2.4,2.8,3.2" --db "$DB" \
   --csv build/sph_table/sph_$tag.csv --json build/sph_table/sph_$tag.json "$@"
