@@ -19,15 +19,12 @@ inline std::vector<Measurement> synthetic(const CriticalPressureModel& model, do
   std::normal_distribution<double> z(0.0, 1.0);
   std::vector<Measurement> data;
   for (int i = 0; i < n; ++i) {
-    Measurement m;
-    m.t_m = ut(rng);
-    m.w_m = uw(rng);
-    const double truth = model.predict({m.t_m, m.w_m, gs, kappa}).dp_c_pa;
-    m.sigma_pa = 0.05 * truth;
-    m.dp_c_pa = truth * (1.0 + noise_rel * z(rng));
-    m.group = "g";
-    m.line = i + 2;
-    data.push_back(m);
+    const double t_m = ut(rng), w_m = uw(rng);
+    const double truth = model.predict({t_m, w_m, gs, kappa}).dp_c_pa;
+    const double dp_c_pa = truth * (1.0 + noise_rel * z(rng));
+    // Aggregate initialisation: assigning "g" to the member trips GCC 12's -Wrestrict false
+    // positive (GCC bug 105329) in every test that includes this file.
+    data.push_back(Measurement{t_m, w_m, dp_c_pa, 0.05 * truth, "g", "", i + 2});
   }
   return data;
 }
