@@ -19,9 +19,7 @@ tag=$3
 shift 3
 mkdir -p "$(dirname "$DB")" build/sph_table
 . bench/sph_table_options.sh
-# shellcheck disable=SC2086  # SPH_TABLE_PHYSICS is a word list
-OMP_NUM_THREADS=${OMP_NUM_THREADS:-1} OMP_WAIT_POLICY=PASSIVE "$PCRIT" sweep $SPH_TABLE_PHYSICS --d-over-r0 0.2 \
-  --undecided-retries 2 \
+sph_table_sweep 0.2 --undecided-retries 2 \
   --dp-guess-table data/surrogate/quasi_static_d02.csv --dp-guess-scale 0.85 --dp-guess-learn \
   --grid "kappa_j=$kappa t_um=$t_list w_um=1.7,2.0" --db "$DB" \
   --csv build/sph_table/narrow_$tag.csv --json build/sph_table/narrow_$tag.json "$@"

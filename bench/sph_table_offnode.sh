@@ -11,7 +11,6 @@ DB=${DB:-data/sweeps/sph_d03_offnode.sqlite}
 t=$1 w=$2 kappa=$3 guess=$4
 mkdir -p build/sph_table
 . bench/sph_table_options.sh
-# shellcheck disable=SC2086  # SPH_TABLE_OPTIONS is a word list
-OMP_NUM_THREADS=${OMP_NUM_THREADS:-1} OMP_WAIT_POLICY=PASSIVE "$PCRIT" sweep $SPH_TABLE_OPTIONS --undecided-retries 2 \
+sph_table_sweep 0.3 --undecided-retries 2 \
   --dp-guess-pa "$guess" --grid "kappa_j=$kappa t_um=$t w_um=$w" --db "$DB" \
   --csv "build/sph_table/offnode_T${t}_w${w}_k${kappa}.csv" --json "build/sph_table/offnode_T${t}_w${w}_k${kappa}.json"

@@ -26,8 +26,7 @@ tag=$2
 shift 2
 mkdir -p "$(dirname "$DB")" build/sph_table
 . bench/sph_table_options.sh
-# shellcheck disable=SC2086  # SPH_TABLE_OPTIONS is a word list
-OMP_NUM_THREADS=${OMP_NUM_THREADS:-1} OMP_WAIT_POLICY=PASSIVE "$PCRIT" sweep $SPH_TABLE_OPTIONS --undecided-retries 1 \
+sph_table_sweep 0.3 --undecided-retries 1 \
   --dp-guess-table data/surrogate/quasi_static_d03.csv --dp-guess-scale 0.85 --dp-guess-learn \
   --grid "kappa_j=$kappa t_um=2.6,3.3,4.0 w_um=2.4,2.8,3.2" --db "$DB" \
   --csv build/sph_table/sph_$tag.csv --json build/sph_table/sph_$tag.json "$@"
