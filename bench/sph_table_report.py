@@ -7,14 +7,21 @@ def coords(ekey):
     s = keys[ekey]["scene"]
     return s["t-um"], s["w-um"], s["kappa-j"]
 evs = {}
-for k, dp, out, ts, ws in db.execute("select key, dp_pa, outcome, t_sim_s, wall_s from evaluations order by created_utc"):
-    evs.setdefault(k, []).append((dp, out, ts, ws))
+for k, dp, out, ts, ws, c in db.execute("select key, dp_pa, outcome, t_sim_s, wall_s, created_utc from evaluations order by created_utc"):
+    evs.setdefault(k, []).append((dp, out, ts, ws, c))
 rows = []
-for ckey, inp, dpc, lo, hi, st, n, wall in db.execute("select key, inputs_json, dp_c_pa, lo_pa, hi_pa, status, evaluations, wall_s from critical order by created_utc"):
+since = {}  # evaluation key -> time of its previous finished point: a rerun of a point lists only its own runs
+for ckey, inp, dpc, lo, hi, st, n, wall, c in db.execute("select key, inputs_json, dp_c_pa, lo_pa, hi_pa, status, evaluations, wall_s, created_utc from critical order by created_utc"):
     j = json.loads(inp); ek = j["evaluation_key"]
     t, w, kap = coords(ek)
-    runs = " ".join("%.2f%s" % (dp, {"blocked": "b", "passed": "p", "undecided": "u"}[o]) for dp, o, ts, ws in evs.get(ek, []))
-    short = st if not st.startswith("numerical_failure") else "failed: " + st.split("guard '")[1].split("'")[0]
+    own = [e for e in evs.get(ek, []) if since.get(ek, "") < e[4] <= c]
+    since[ek] = c
+    runs = " ".join("%.2f%s" % (dp, {"blocked": "b", "passed": "p", "undecided": "u"}[o]) for dp, o, ts, ws, _ in own)
+    if st.startswith("numerical_failure"):
+        short = "failed: " + st.split("guard '")[1].split("'")[0]
+        runs += (" " if runs else "") + "(then the guard)"
+    else:
+        short = st
     rows.append((t, w, kap, dpc, lo, hi, short, n, wall, j["initial_dp_pa"], runs))
 # in-progress points: evaluation keys with no critical row
 done = {json.loads(inp)["evaluation_key"] for (inp,) in db.execute("select inputs_json from critical")}
@@ -23,11 +30,12 @@ print("|---|---|---|---|---|---|---|---|---|---|")
 for r in sorted(rows, key=lambda r: (r[2], r[0], r[1])):
     t, w, kap, dpc, lo, hi, st, n, wall, g, runs = r
     dps = "%.2f" % dpc if st == "converged" else "—"
-    print(f"| {t} | {w} | {kap:.1e} | {dps} | [{lo:.2f}, {hi:.2f}] | {st} | {n} | {wall:.0f} | {g:.2f} | {runs} |")
+    his = "%.2f" % hi if hi > 0 else "—"  # no run passed yet
+    print(f"| {t} | {w} | {kap:.1e} | {dps} | [{lo:.2f}, {his}] | {st} | {n} | {wall:.0f} | {g:.2f} | {runs} |")
 for ek, e in evs.items():
     if ek not in done and ek in keys:
         t, w, kap = coords(ek)
-        runs = " ".join("%.2f%s" % (dp, o[0]) for dp, o, ts, ws in e)
+        runs = " ".join("%.2f%s" % (dp, o[0]) for dp, o, ts, ws, _ in e)
         print(f"| {t} | {w} | {kap:.1e} | (in progress) | | | {len(e)} | {sum(x[3] for x in e):.0f} | | {runs} |")
 # Hold-out on what is converged so far: each middle node of a 3-node axis (T 3.3 between 2.6 and 4.0,
 # w 2.8 between 2.4 and 3.2, κ 2e-19 between 0.5e-19 and 8e-19) against its two neighbours along that
