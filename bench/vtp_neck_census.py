@@ -1,0 +1,41 @@
+#!/usr/bin/env python3
+"""Where a cell's cytoplasm sits against the pore's tip in one particle frame of `pcrit simulate --vtk-every`.
+
+Usage: vtp_neck_census.py particles_N.vtp [TIP_UM=24] [PERIOD_UM=24] [NECK_UM=0.8]   (standard library only)
+
+The funnel unit is periodic in x (period l1 + l2 + l3), so a cell particle past the tip is written
+at x − period; cell particles with x < period / 2 are taken as downstream (x + period). Prints the
+cytoplasm particles upstream of the neck (x < tip − NECK), in it and downstream (x > tip + NECK),
+with their mean pressures, and the plasma's mean pressure just upstream and downstream of the cell.
+"""
+import statistics
+import sys
+import xml.etree.ElementTree as ET
+
+path = sys.argv[1]
+tip, period, neck = (float(a) for a in (sys.argv[2:] + ["24", "24", "0.8"][len(sys.argv) - 2:])[:3])
+root = ET.parse(path).getroot()
+arrays = {a.get("Name"): a for a in root.findall(".//PointData/DataArray")}
+phase = [int(float(v)) for v in next(a for n, a in arrays.items() if n.startswith("phase")).text.split()]
+pressure = [float(v) for v in arrays["pressure_pa"].text.split()]
+xyz = [float(v) * 1e6 for v in root.find(".//Points/DataArray").text.split()]
+x = [xyz[3 * i] for i in range(len(phase))]
+cell_x = [xi + period if ph in (1, 2) and xi < period / 2 else xi for xi, ph in zip(x, phase)]
+
+
+def mean(values):
+    return f"{statistics.mean(values):.1f}" if values else "—"
+
+
+cyt = [(cx, p) for cx, p, ph in zip(cell_x, pressure, phase) if ph == 1]
+groups = {"upstream": [c for c in cyt if c[0] < tip - neck],
+          "neck": [c for c in cyt if tip - neck <= c[0] <= tip + neck],
+          "downstream": [c for c in cyt if c[0] > tip + neck]}
+print(f"{path}: {len(cyt)} cytoplasm particles, tip at x = {tip} µm, neck ± {neck} µm")
+for name, g in groups.items():
+    print(f"  {name:10s} {len(g):4d}  mean p {mean([p for _, p in g])} Pa")
+mem = [cx for cx, ph in zip(cell_x, phase) if ph == 2]
+lo, hi = min(mem), max(mem)
+up = [p for xi, p, ph in zip(x, pressure, phase) if ph == 0 and lo - 4 <= xi < lo]
+down = [p for xi, p, ph in zip(x, pressure, phase) if ph == 0 and hi - period < xi <= hi - period + 4]
+print(f"  membrane x in [{lo:.2f}, {hi:.2f}] µm; plasma within 4 µm upstream: mean p {mean(up)} Pa, downstream: {mean(down)} Pa")
