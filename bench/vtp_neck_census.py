@@ -13,7 +13,8 @@ import sys
 import xml.etree.ElementTree as ET
 
 path = sys.argv[1]
-tip, period, neck = (float(a) for a in (sys.argv[2:] + ["24", "24", "0.8"][len(sys.argv) - 2:])[:3])
+given = [float(a) for a in sys.argv[2:5]]
+tip, period, neck = given + [24.0, 24.0, 0.8][len(given):]
 root = ET.parse(path).getroot()
 arrays = {a.get("Name"): a for a in root.findall(".//PointData/DataArray")}
 phase = [int(float(v)) for v in next(a for n, a in arrays.items() if n.startswith("phase")).text.split()]
@@ -37,5 +38,6 @@ for name, g in groups.items():
 mem = [cx for cx, ph in zip(cell_x, phase) if ph == 2]
 lo, hi = min(mem), max(mem)
 up = [p for xi, p, ph in zip(x, pressure, phase) if ph == 0 and lo - 4 <= xi < lo]
-down = [p for xi, p, ph in zip(x, pressure, phase) if ph == 0 and hi - period < xi <= hi - period + 4]
+front = hi % period  # the cell's front as written (wrapped when it is past the tip)
+down = [p for xi, p, ph in zip(x, pressure, phase) if ph == 0 and front < xi <= front + 4]
 print(f"  membrane x in [{lo:.2f}, {hi:.2f}] µm; plasma within 4 µm upstream: mean p {mean(up)} Pa, downstream: {mean(down)} Pa")
