@@ -38,6 +38,11 @@ void add_critical_options(CLI::App* sub, CriticalCliOptions& c) {
       ->check(CLI::Range(0, 5))->capture_default_str()->group(g);
   sub->add_flag("--warm-start", c.coupled.warm_start,
                 "start runs above the highest blocked pressure from its blocked state")->group(g);
+  c.coupled.progress_interval_s = 60.0;  // a sweep's run takes up to an hour: its log shows it going
+  sub->add_option("--progress-s", c.coupled.progress_interval_s,
+                  "coupled runs: a progress line (t, x_c, strain) at most every this many seconds of wall time "
+                  "when stderr is a log; a bar on a terminal; 0: none. Not part of the cache key")
+      ->check(CLI::Range(0.0, 86400.0))->capture_default_str()->group(g);
   sub->add_option("--db", c.critical.db_path, "SQLite cache of evaluations and results")->group(g);
   sub->add_flag("--no-cache", c.no_cache, "run every evaluation again (results are still stored)")->group(g);
 }

@@ -1,5 +1,6 @@
 // pcrit design: the (T, w) that best separates healthy from stiffened cells (DESIGN §6), with a
 // PNG map of the separation measure (defined in calibration/design.hpp).
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <fstream>
@@ -62,8 +63,9 @@ Command register_design(CLI::App& app) {
             const auto& e = r.optimum;
             for (const auto& w : r.warnings) std::fprintf(stderr, "pcrit: warning: %s: %s\n", model->name().c_str(), w.c_str());
             if (!r.found_feasible)
-              std::fprintf(stderr, "pcrit: warning: no (T, w) in the bounds keeps the stiff population below --max-dp-pa;"
-                                   " reporting the least infeasible point\n");
+              std::fprintf(stderr, "pcrit: warning: no (T, w) in the bounds keeps the stiff population below --max-dp-pa"
+                                   " where the model has a critical pressure (not censored); reporting the least"
+                                   " infeasible point\n");
             std::printf("optimum T = %.4f µm, w = %.4f µm: separation S = %.4g\n", e.t_m * 1e6, e.w_m * 1e6, e.separation);
             std::printf("  healthy ΔP_c = %.4g ± %.3g Pa, stiff ΔP_c = %.4g ± %.3g Pa, resolution σ = %.3g Pa\n",
                         e.dp_c_healthy_pa, e.sd_healthy_pa, e.dp_c_stiff_pa, e.sd_stiff_pa, e.sd_resolution_pa);
@@ -83,6 +85,9 @@ Command register_design(CLI::App& app) {
                                 {"separation", e.separation},
                                 {"feasible", r.found_feasible},
                                 {"constraint_pa", e.constraint_pa},
+                                {"censored", e.censored},
+                                {"map_censored_points",
+                                 std::count_if(r.map.begin(), r.map.end(), [](const auto& m) { return m.censored; })},
                                 {"evaluations", r.evaluations},
                                 {"healthy_gs_n_per_m", o->healthy_gs_n_per_m},
                                 {"stiff_gs_n_per_m", o->stiff_gs_n_per_m},

@@ -45,8 +45,13 @@ Command register_isostiffness(CLI::App& app) {
             std::printf("   (ΔP_c [Pa], T = %.3g µm)\n", c.t_m * 1e6);
             for (std::size_t j = 0; j < c.w_m.size(); ++j) {
               std::printf("%8.4f", c.w_m[j] * 1e6);
-              for (std::size_t k = 0; k < c.gs_n_per_m.size(); ++k) std::printf("  %14.4g", c.dp_c_pa[k][j]);
+              for (std::size_t k = 0; k < c.gs_n_per_m.size(); ++k)
+                std::printf("  %13.4g%s", c.dp_c_pa[k][j], c.censored[k][j] ? ">" : " ");
               std::printf("\n");
+            }
+            if (c.any_censored()) {
+              std::printf("(>: censored, a lower bound: the model's table has a node there where the cell did not pass "
+                          "without tearing the membrane)\n");
             }
             if (!csv_path->empty()) calib::write_isostiffness_csv(*csv_path, c, model->name());
             bool plotted = false;
@@ -56,7 +61,9 @@ Command register_isostiffness(CLI::App& app) {
             }
             nlohmann::json curves = nlohmann::json::array();
             for (std::size_t k = 0; k < c.gs_n_per_m.size(); ++k)
-              curves.push_back({{"gs_n_per_m", c.gs_n_per_m[k]}, {"dp_c_pa", c.dp_c_pa[k]}});
+              curves.push_back({{"gs_n_per_m", c.gs_n_per_m[k]},
+                                {"dp_c_pa", c.dp_c_pa[k]},
+                                {"censored", std::vector<bool>(c.censored[k].begin(), c.censored[k].end())}});
             nlohmann::json j = {{"model", model->name()}, {"t_m", c.t_m},   {"kappa_j", c.kappa_j},
                                 {"w_m", c.w_m},           {"curves", curves}, {"csv", *csv_path},
                                 {"png", plotted ? *png_path : std::string()}};

@@ -38,8 +38,11 @@ Command register_predict(CLI::App& app) {
                 std::printf("%-10s held out %4d nodes: max |rel. error| %.3e (at t %.4g, w %.4g, kappa_hat %.4g), rms %.3e\n",
                             e.axis.c_str(), e.n_held_out, e.max_rel, e.worst_t_hat, e.worst_w_hat, e.worst_kappa_hat,
                             e.rms_rel);
+                if (e.n_censored_skipped > 0)
+                  std::printf("%-10s %d held-out node(s) not scored: censored, or only a bound when re-predicted\n", "",
+                              e.n_censored_skipped);
                 axes.push_back({{"axis", e.axis}, {"n_held_out", e.n_held_out}, {"max_rel_error", e.max_rel},
-                                {"rms_rel_error", e.rms_rel}});
+                                {"rms_rel_error", e.rms_rel}, {"n_censored_skipped", e.n_censored_skipped}});
               }
               write_json(*json_path, {{"table", choice->table_path}, {"holdout", axes}});
               return 0;
@@ -48,15 +51,20 @@ Command register_predict(CLI::App& app) {
             const calib::DesignPoint p{scene->geometry.t_m, scene->geometry.w_m, scene->membrane.gs_n_per_m,
                                        scene->membrane.kappa_j};
             const calib::Prediction r = model->predict(p);
-            if (r.outside_distance > 0.0) std::fprintf(stderr, "pcrit: warning: %s\n", r.note.c_str());
-            std::printf("dp_c_pa %.6g  (model %s, T = %.4g µm, w = %.4g µm, G_s = %.4g N/m, κ = %.4g J)\n", r.dp_c_pa,
+            if (r.outside_distance > 0.0 || r.censored) std::fprintf(stderr, "pcrit: warning: %s\n", r.note.c_str());
+            std::printf("dp_c_pa %s%.6g  (model %s, T = %.4g µm, w = %.4g µm, G_s = %.4g N/m, κ = %.4g J)\n",
+                        r.censored ? "≥ " : "", r.dp_c_pa,
                         model->name().c_str(), p.t_m * 1e6, p.w_m * 1e6, p.gs_n_per_m, p.kappa_j);
             nlohmann::json j = {{"model", model->name()},
                                 {"t_m", p.t_m},
                                 {"w_m", p.w_m},
                                 {"gs_n_per_m", p.gs_n_per_m},
                                 {"kappa_j", p.kappa_j},
-                                {"dp_c_pa", r.dp_c_pa},
+                                // Censored: no critical pressure, only its lower bound (a script must not
+                                // read the bound as a value).
+                                {"dp_c_pa", r.censored ? nlohmann::json(nullptr) : nlohmann::json(r.dp_c_pa)},
+                                {"censored", r.censored},
+                                {"dp_c_lower_bound_pa", r.censored ? nlohmann::json(r.dp_c_pa) : nlohmann::json(nullptr)},
                                 {"outside_table_distance", r.outside_distance},
                                 {"warning", r.note}};
             if (choice->name == "young-laplace") j["tension_n_per_m"] = choice->tension_n_per_m;

@@ -29,7 +29,7 @@ Command register_simulate(CLI::App& app) {
             CellRun cell(*scene, *run);
             std::unique_ptr<RunOutputWriter> writer;
             if (!out_dir->empty()) writer = std::make_unique<RunOutputWriter>(*out_dir, *vtk_every);
-            const RunSummary s = cell.run(1.0, writer.get(), true);
+            const RunSummary s = cell.run(1.0, writer.get(), 10.0);
             nlohmann::json j = s.to_json();
             j["scene"] = scene_to_json(*scene);
             j["run_options"] = run->to_json();

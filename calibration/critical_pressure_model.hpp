@@ -20,10 +20,14 @@ struct DesignPoint {
 // A model's answer. `outside_distance` > 0 when the point lies outside the model's domain
 // (e.g. a surrogate table): then `note` says by how much, per coordinate, and what the model
 // returned instead (never a silent extrapolation).
+// `censored`: the model has no critical pressure here, only a lower bound (a surrogate table
+// cell that holds a node where the cell did not pass without tearing, docs/model.md); dp_c_pa is
+// then that bound and `note` names the node.
 struct Prediction {
   double dp_c_pa = 0.0;
   double outside_distance = 0.0;  // dimensionless, relative to the domain's span; 0 inside
   std::string note;
+  bool censored = false;
 };
 
 // Range of κ̂ = κ/(G_s R0²) over which a model is defined (fits keep κ̂ inside it).
@@ -42,9 +46,12 @@ class CriticalPressureModel {
   virtual std::optional<KappaHatRange> kappa_hat_range() const { return std::nullopt; }
   // Whether ΔP_c depends on G_s and κ at all (Young–Laplace does not: it uses a tension).
   virtual bool depends_on_moduli() const { return true; }
+  // Whether predictions at this (T, w) are censored for some κ̂ of the model's range (a fit,
+  // which moves κ̂, cannot use a measurement there). Empty = never; else says why.
+  virtual std::string censored_at(double /*t_m*/, double /*w_m*/) const { return {}; }
 
-  // predict() and, when the point lies outside the domain, hand the note to the warning
-  // sink (default: standard error).
+  // predict() and, when the point lies outside the domain or is censored, hand the note to the
+  // warning sink (default: standard error).
   double dp_c_pa(const DesignPoint& p) const;
   void set_warning_sink(WarningSink sink) { sink_ = std::move(sink); }
 

@@ -1,5 +1,6 @@
 #include "calibration/csv_reader.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -39,10 +40,17 @@ void csv_fail(const CsvFile& file, int line, const std::string& column, const st
 }
 
 CsvFile read_csv(const std::string& path, const std::vector<std::string>& expected_header) {
+  return read_csv(path, std::vector<std::vector<std::string>>{expected_header});
+}
+
+CsvFile read_csv(const std::string& path, const std::vector<std::vector<std::string>>& accepted_headers) {
   CsvFile f;
   f.path = path;
   std::ifstream in(path);
   if (!in) throw InputError("cannot read '" + path + "' (file missing or unreadable)");
+  std::string expected;
+  for (const auto& h : accepted_headers) expected += (expected.empty() ? "'" : "' or '") + join(h);
+  expected += "'";
   std::string raw;
   int line = 0;
   while (std::getline(in, raw)) {
@@ -56,17 +64,17 @@ CsvFile read_csv(const std::string& path, const std::vector<std::string>& expect
     if (f.header.empty()) {
       f.header = split(t);
       f.header_line = line;
-      if (f.header != expected_header)
-        csv_fail(f, line, "", "header is '" + t + "', expected '" + join(expected_header) + "'");
+      if (std::find(accepted_headers.begin(), accepted_headers.end(), f.header) == accepted_headers.end())
+        csv_fail(f, line, "", "header is '" + t + "', expected " + expected);
       continue;
     }
     CsvRow row{line, split(t)};
-    if (row.fields.size() != expected_header.size())
+    if (row.fields.size() != f.header.size())
       csv_fail(f, line, "", "has " + std::to_string(row.fields.size()) + " fields, expected " +
-                                std::to_string(expected_header.size()) + " (" + join(expected_header) + ")");
+                                std::to_string(f.header.size()) + " (" + join(f.header) + ")");
     f.rows.push_back(std::move(row));
   }
-  if (f.header.empty()) csv_fail(f, line, "", "no header line (expected '" + join(expected_header) + "')");
+  if (f.header.empty()) csv_fail(f, line, "", "no header line (expected " + expected + ")");
   if (f.rows.empty()) csv_fail(f, line, "", "no data rows after the header");
   return f;
 }

@@ -24,6 +24,9 @@ struct CsvFile {
 // Reads `path`; checks that the header is exactly `expected_header` and every row has as
 // many fields. Throws InputError naming the file and the line.
 CsvFile read_csv(const std::string& path, const std::vector<std::string>& expected_header);
+// The same for a file whose header may be any one of `accepted_headers` (e.g. with and without an
+// optional last column); rows must have as many fields as the header found.
+CsvFile read_csv(const std::string& path, const std::vector<std::vector<std::string>>& accepted_headers);
 
 // Parses field `column` of `row` as a finite double; throws InputError naming
 // file, line and column if it is not one.

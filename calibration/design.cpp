@@ -1,5 +1,6 @@
 #include "calibration/design.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <nlopt.hpp>
@@ -21,9 +22,13 @@ void validate_design_options(const DesignOptions& o) {
 }
 
 DesignEvaluation evaluate_design(const CriticalPressureModel& model, const DesignOptions& o, double t_m, double w_m) {
-  auto dp = [&](double gs) { return model.predict({t_m, w_m, gs, o.kappa_j}).dp_c_pa; };
-  auto spread = [&](double gs) { return 0.5 * std::abs(dp(gs * (1.0 + o.spread_cv)) - dp(gs * (1.0 - o.spread_cv))); };
   DesignEvaluation e;
+  auto dp = [&](double gs) {
+    const Prediction p = model.predict({t_m, w_m, gs, o.kappa_j});
+    e.censored = e.censored || p.censored;
+    return p.dp_c_pa;
+  };
+  auto spread = [&](double gs) { return 0.5 * std::abs(dp(gs * (1.0 + o.spread_cv)) - dp(gs * (1.0 - o.spread_cv))); };
   e.t_m = t_m;
   e.w_m = w_m;
   e.dp_c_healthy_pa = dp(o.healthy_gs_n_per_m);
@@ -35,6 +40,8 @@ DesignEvaluation evaluate_design(const CriticalPressureModel& model, const Desig
                                  e.sd_resolution_pa * e.sd_resolution_pa);
   e.separation = noise > 0.0 ? (e.dp_c_stiff_pa - e.dp_c_healthy_pa) / noise : 0.0;
   e.constraint_pa = e.dp_c_stiff_pa + 2.0 * e.sd_stiff_pa - o.max_dp_pa;
+  // Censored: the optimisers see a violated constraint (a margin of 10 % of ΔP_max past 0).
+  if (e.censored) e.constraint_pa = std::max(e.constraint_pa, 0.0) + 0.1 * o.max_dp_pa;
   return e;
 }
 
@@ -98,14 +105,27 @@ DesignResult optimise_design(const CriticalPressureModel& model, const DesignOpt
     for (double w : {o.w_lo_m, o.w_hi_m})
       for (double g : {o.healthy_gs_n_per_m * (1 - o.spread_cv), o.stiff_gs_n_per_m * (1 + o.spread_cv)}) {
         const Prediction p = model.predict({t, w, g, o.kappa_j});
-        if (p.outside_distance > 0.0) {
+        if (p.outside_distance > 0.0 || p.censored) {
           char buf[120];
           std::snprintf(buf, sizeof buf, "at T = %.3g µm, w = %.3g µm, G_s = %.3g N/m: ", t * 1e6, w * 1e6, g);
           r.warnings.push_back(buf + p.note);
         }
       }
   const DesignEvaluation eg = evaluate_design(model, o, x[0] * 1e-6, x[1] * 1e-6);
-  const DesignEvaluation el = evaluate_design(model, o, xl[0] * 1e-6, xl[1] * 1e-6);
+  DesignEvaluation el = evaluate_design(model, o, xl[0] * 1e-6, xl[1] * 1e-6);
+  if (!el.feasible() && eg.feasible()) {
+    // COBYLA may end just past the edge of the feasible set, e.g. of a censored region, where the
+    // constraint jumps: bisect back along the segment to the (feasible) global result.
+    double a = 0.0, b = 1.0;
+    for (int n = 0; n < 40; ++n) {
+      const double m = 0.5 * (a + b);
+      const DesignEvaluation e =
+          evaluate_design(model, o, (x[0] + m * (xl[0] - x[0])) * 1e-6, (x[1] + m * (xl[1] - x[1])) * 1e-6);
+      ++ctx.evaluations;
+      (e.feasible() ? a : b) = m;
+    }
+    el = evaluate_design(model, o, (x[0] + a * (xl[0] - x[0])) * 1e-6, (x[1] + a * (xl[1] - x[1])) * 1e-6);
+  }
   // Keep the local result unless it lost feasibility or separation.
   r.optimum = (el.feasible() && (!eg.feasible() || el.separation >= eg.separation)) ? el : eg;
   r.found_feasible = r.optimum.feasible();

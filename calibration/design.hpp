@@ -11,7 +11,8 @@
 //   σ_res = r/√12, the SD of rounding ΔP_c to the controller's pressure step r (0.3 Pa in the
 //           Ma lab devices): a measured ΔP_c is known only to within one step.
 // Constraint: the stiff population must be measurable, μ_s + 2σ_s ≤ ΔP_max (≈ 98 % of stiff
-// cells pass below the largest pressure the device applies).
+// cells pass below the largest pressure the device applies). A design where any of the model's
+// answers is censored (a lower bound: cells there may not pass without lysis) is infeasible.
 // Optimiser: NLopt GN_DIRECT_L on the box with a penalty for the constraint, then LN_COBYLA
 // with the constraint itself from the global result.
 #include <functional>
@@ -39,8 +40,9 @@ struct DesignEvaluation {
   double dp_c_healthy_pa = 0.0, dp_c_stiff_pa = 0.0;
   double sd_healthy_pa = 0.0, sd_stiff_pa = 0.0, sd_resolution_pa = 0.0;
   double separation = 0.0;
-  double constraint_pa = 0.0;  // μ_s + 2σ_s − ΔP_max (≤ 0 feasible)
-  bool feasible() const { return constraint_pa <= 1e-9; }
+  double constraint_pa = 0.0;  // μ_s + 2σ_s − ΔP_max (≤ 0 feasible); raised where censored
+  bool censored = false;       // some ΔP_c above is only a lower bound (CriticalPressureModel)
+  bool feasible() const { return constraint_pa <= 1e-9 && !censored; }
 };
 
 DesignEvaluation evaluate_design(const CriticalPressureModel& model, const DesignOptions& options, double t_m,

@@ -15,13 +15,13 @@ bool plot_design_map(const std::string& png_path, const DesignResult& r, const D
   {
     std::ofstream out(dat);
     if (!out) throw InputError("--png: cannot write '" + dat + "'");
-    out << "# t_um w_um separation feasible(1/0) dp_c_healthy_pa dp_c_stiff_pa\n";
+    out << "# t_um w_um separation feasible(1/0) dp_c_healthy_pa dp_c_stiff_pa censored(1/0)\n";
     for (int i = 0; i < o.map_n; ++i) {
       for (int j = 0; j < o.map_n; ++j) {
         const auto& e = r.map[static_cast<std::size_t>(i * o.map_n + j)];
         char buf[200];
-        std::snprintf(buf, sizeof buf, "%.5f %.5f %.6g %d %.6g %.6g\n", e.t_m * 1e6, e.w_m * 1e6, e.separation,
-                      e.feasible() ? 1 : 0, e.dp_c_healthy_pa, e.dp_c_stiff_pa);
+        std::snprintf(buf, sizeof buf, "%.5f %.5f %.6g %d %.6g %.6g %d\n", e.t_m * 1e6, e.w_m * 1e6, e.separation,
+                      e.feasible() ? 1 : 0, e.dp_c_healthy_pa, e.dp_c_stiff_pa, e.censored ? 1 : 0);
         out << buf;
       }
       out << "\n";
@@ -44,7 +44,7 @@ bool plot_design_map(const std::string& png_path, const DesignResult& r, const D
   s << "set xlabel 'channel thickness T [µm]'\nset ylabel 'narrowest width w [µm]'\nset cblabel 'separation S'\n";
   s << "set title 'Separation of G_s = " << o.healthy_gs_n_per_m * 1e6 << " vs " << o.stiff_gs_n_per_m * 1e6
     << " µN/m (CV " << o.spread_cv << ", step " << o.dp_resolution_pa << " Pa); grey: stiff μ+2σ > " << o.max_dp_pa
-    << " Pa'\n";
+    << " Pa or censored'\n";
   s << "set xrange [" << o.t_lo_m * 1e6 << ":" << o.t_hi_m * 1e6 << "]\nset yrange [" << o.w_lo_m * 1e6 << ":"
     << o.w_hi_m * 1e6 << "]\n";
   s << "splot '" << dat << "' using 1:2:($4 > 0 ? $3 : 1/0) with pm3d notitle, "

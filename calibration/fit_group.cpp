@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 
 #include "solver/common/errors.hpp"
 
@@ -17,14 +18,33 @@ Interval exp_interval(double centre, double half_width) {
 }
 }  // namespace
 
-GroupFit fit_group(const CriticalPressureModel& model, const std::vector<Measurement>& data,
+GroupFit fit_group(const CriticalPressureModel& model, const std::vector<Measurement>& all_data,
                    const GroupFitOptions& options) {
   const auto t0 = std::chrono::steady_clock::now();
   if (!model.depends_on_moduli()) throw InputError("--model: the Young–Laplace model has no G_s or κ to fit");
-  if (data.size() < 2) throw InputError("fit: group '" + (data.empty() ? std::string() : data[0].group) +
-                                        "' has " + std::to_string(data.size()) + " point(s); at least 2 are needed");
   GroupFit out;
-  out.group = data.front().group;
+  // A measurement where the model is censored (only a lower bound, for some κ̂ the fit may try)
+  // carries no residual: it is left out, and said so. Young–Laplace is fitted on the same points.
+  std::vector<Measurement> data;
+  for (const auto& m : all_data) {
+    const std::string why = model.censored_at(m.t_m, m.w_m);
+    if (why.empty()) {
+      data.push_back(m);
+      continue;
+    }
+    out.excluded_lines.push_back(m.line);
+    char where[96];
+    std::snprintf(where, sizeof where, "data line %d (T %.4g µm, w %.4g µm): ", m.line, m.t_m * 1e6, m.w_m * 1e6);
+    out.warnings.push_back(where + std::string("left out of the fit, the model has only a lower bound there: ") + why);
+  }
+  const std::string group = all_data.empty() ? std::string() : all_data[0].group;
+  if (data.size() < 2)
+    throw InputError("fit: group '" + group + "' has " + std::to_string(data.size()) + " point(s)" +
+                     (out.excluded_lines.empty() ? std::string()
+                                                 : " the model can fit (" + std::to_string(out.excluded_lines.size()) +
+                                                       " left out where it is censored)") +
+                     "; at least 2 are needed");
+  out.group = group;
   out.n_points = static_cast<int>(data.size());
   out.data = data;
   const WeightedObjective obj(model, data, options.r0_m);
@@ -180,6 +200,7 @@ nlohmann::json to_json(const GroupFit& f) {
       {"bic_model", f.model_ic.bic},
       {"bic_young_laplace", f.young_laplace_ic.bic},
       {"points", points},
+      {"excluded_lines", f.excluded_lines},
       {"warnings", f.warnings},
       {"wall_s", f.wall_s},
   };

@@ -51,11 +51,14 @@ struct GroupFit {
   YoungLaplaceFit young_laplace;
   InformationCriteria model_ic, young_laplace_ic;
   std::vector<double> model_dp_pa, young_laplace_dp_pa;
-  std::vector<Measurement> data;
+  std::vector<Measurement> data;  // the points fitted
+  std::vector<int> excluded_lines;  // data lines left out: the model is censored there
   std::vector<std::string> warnings;
   double wall_s = 0.0;
 };
 
+// Measurements at a (T, w) where the model is censored (CriticalPressureModel::censored_at) are
+// left out, with a warning naming the line; InputError if fewer than 2 remain.
 GroupFit fit_group(const CriticalPressureModel& model, const std::vector<Measurement>& data,
                    const GroupFitOptions& options);
 

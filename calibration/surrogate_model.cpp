@@ -40,6 +40,42 @@ SurrogateModel::SurrogateModel(SurrogateTable table, double r0_m)
 
 SurrogateModel::~SurrogateModel() = default;
 
+namespace {
+// Indices of the nodes bracketing v on a sorted axis (one index when v is on a node).
+std::pair<std::size_t, std::size_t> bracket(const std::vector<double>& axis, double v) {
+  const double rounding = 1e-9 * std::abs(axis.back());
+  const auto up = std::lower_bound(axis.begin(), axis.end(), v - rounding);
+  if (up == axis.end()) return {axis.size() - 1, axis.size() - 1};
+  const std::size_t i = static_cast<std::size_t>(up - axis.begin());
+  if (std::abs(*up - v) <= rounding || i == 0) return {i, i};
+  return {i - 1, i};
+}
+}  // namespace
+
+std::string SurrogateModel::censored_corner(double t_hat, double w_hat, std::size_t k_lo, std::size_t k_hi) const {
+  if (table_.censored.empty()) return {};
+  const auto [i0, i1] = bracket(table_.t_hat, t_hat);
+  const auto [j0, j1] = bracket(table_.w_hat, w_hat);
+  for (std::size_t k = k_lo; k <= k_hi; ++k)
+    for (std::size_t i = i0; i <= i1; ++i)
+      for (std::size_t j = j0; j <= j1; ++j)
+        if (table_.is_censored(i, j, k)) {
+          char buf[240];
+          std::snprintf(buf, sizeof buf,
+                        "the table's node T/R0 %.4g, w/R0 %.4g, kappa_hat %.4g is censored (blocked up to "
+                        "F = dP R0/G_s = %.4g, then no passage without tearing the membrane)",
+                        table_.t_hat[i], table_.w_hat[j], table_.kappa_hat[k], table_.at(i, j, k));
+          return buf;
+        }
+  return {};
+}
+
+std::string SurrogateModel::censored_at(double t_m, double w_m) const {
+  const double t_hat = std::clamp(t_m / r0_m_, table_.t_hat.front(), table_.t_hat.back());
+  const double w_hat = std::clamp(w_m / r0_m_, table_.w_hat.front(), table_.w_hat.back());
+  return censored_corner(t_hat, w_hat, 0, table_.kappa_hat.size() - 1);
+}
+
 std::optional<KappaHatRange> SurrogateModel::kappa_hat_range() const {
   return KappaHatRange{table_.kappa_hat.front(), table_.kappa_hat.back()};
 }
@@ -90,6 +126,14 @@ Prediction SurrogateModel::predict(const DesignPoint& p) const {
     std::snprintf(buf, sizeof buf, "; distance %.3g (relative to the table's span); value taken at the nearest table point, not extrapolated",
                   r.outside_distance);
     r.note = note + buf;
+  }
+  const auto [k0, k1] = bracket(table_.kappa_hat, clamped[2]);
+  const std::string corner = censored_corner(clamped[0], clamped[1], k0, k1);
+  if (!corner.empty()) {
+    r.censored = true;
+    char buf[120];
+    std::snprintf(buf, sizeof buf, "censored: ΔP_c ≳ %.4g Pa, a lower bound (the node enters at its bound), not a critical pressure: ", r.dp_c_pa);
+    r.note += (r.note.empty() ? "" : "; ") + std::string(buf) + corner;
   }
   return r;
 }

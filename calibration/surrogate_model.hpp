@@ -5,7 +5,9 @@
 // across slices (linear for 2 slices). ln F because F rises steeply as w shrinks: its
 // logarithm is far smoother and stays positive. Outside the table the coordinates are clamped
 // to the nearest table point and the Prediction says so, with the distance (never a silent
-// extrapolation).
+// extrapolation). Censored nodes (surrogate_table.hpp) enter the interpolation at their lower
+// bound, and a query whose table cell has a censored corner is a censored Prediction: its value
+// is a lower bound, not a critical pressure (docs/model.md says why the cell and not more).
 #include <memory>
 
 #include "calibration/critical_pressure_model.hpp"
@@ -23,6 +25,7 @@ class SurrogateModel final : public CriticalPressureModel {
   std::string name() const override { return "surrogate"; }
   Prediction predict(const DesignPoint& p) const override;
   std::optional<KappaHatRange> kappa_hat_range() const override;
+  std::string censored_at(double t_m, double w_m) const override;
 
   // F at dimensionless coordinates (no clamping: callers stay inside the table).
   double f(double t_hat, double w_hat, double kappa_hat) const;
@@ -31,6 +34,9 @@ class SurrogateModel final : public CriticalPressureModel {
 
  private:
   struct Slices;
+  // The first censored corner of the table cell holding (t̂, ŵ) on the κ̂ slices [k_lo, k_hi]
+  // (a query on a node's coordinate uses that node alone along the axis); "" if none.
+  std::string censored_corner(double t_hat, double w_hat, std::size_t k_lo, std::size_t k_hi) const;
   SurrogateTable table_;
   double r0_m_;
   std::vector<double> ln_kappa_;

@@ -36,8 +36,13 @@ std::map<std::string, std::string> sweep_table_provenance(bool coupled_sph, doub
           {"r0_um", r0}};
 }
 
+bool SurrogateTable::any_censored() const {
+  return std::find(censored.begin(), censored.end(), 1) != censored.end();
+}
+
 namespace {
 const std::vector<std::string> kHeader = {"t_over_r0", "w_over_r0", "kappa_hat", "f"};
+const std::vector<std::string> kCensoredHeader = {"t_over_r0", "w_over_r0", "kappa_hat", "f", "censored"};
 
 // Index of v in the sorted unique axis (exact match: the values were read from the same text).
 std::size_t index_of(const std::vector<double>& axis, double v) {
@@ -46,7 +51,8 @@ std::size_t index_of(const std::vector<double>& axis, double v) {
 }  // namespace
 
 SurrogateTable load_surrogate_table(const std::string& path) {
-  const CsvFile f = read_csv(path, kHeader);
+  const CsvFile f = read_csv(path, std::vector<std::vector<std::string>>{kHeader, kCensoredHeader});
+  const bool has_censored = f.header.size() == kCensoredHeader.size();
   SurrogateTable t;
   for (const auto& c : f.comments) {
     const auto colon = c.find(':');
@@ -63,11 +69,18 @@ SurrogateTable load_surrogate_table(const std::string& path) {
   struct Node {
     double t, w, k, f;
     int line;
+    bool censored;
   };
   std::vector<Node> nodes;
   std::set<double> ts, ws, ks;
   for (const auto& row : f.rows) {
-    Node n{csv_number(f, row, 0), csv_number(f, row, 1), csv_number(f, row, 2), csv_number(f, row, 3), row.line};
+    Node n{csv_number(f, row, 0), csv_number(f, row, 1), csv_number(f, row, 2), csv_number(f, row, 3), row.line, false};
+    if (has_censored) {
+      const double c = csv_number(f, row, 4);
+      if (c != 0.0 && c != 1.0)
+        csv_fail(f, row.line, "censored", "must be 0 (f is the critical pressure) or 1 (f is a lower bound)");
+      n.censored = c == 1.0;
+    }
     if (!(n.t > 0.0)) csv_fail(f, row.line, "t_over_r0", "must be > 0");
     if (!(n.w > 0.0)) csv_fail(f, row.line, "w_over_r0", "must be > 0");
     if (!(n.k > 0.0)) csv_fail(f, row.line, "kappa_hat", "must be > 0 (interpolation is in ln κ̂)");
@@ -86,11 +99,12 @@ SurrogateTable load_surrogate_table(const std::string& path) {
   if (t.kappa_hat.size() < 2) csv_fail(f, last, "kappa_hat", "needs at least 2 distinct values");
   const std::size_t n_total = t.t_hat.size() * t.w_hat.size() * t.kappa_hat.size();
   t.f.assign(n_total, -1.0);
+  if (has_censored) t.censored.assign(n_total, 0);
   for (const auto& n : nodes) {
-    const std::size_t idx =
-        (index_of(t.kappa_hat, n.k) * t.t_hat.size() + index_of(t.t_hat, n.t)) * t.w_hat.size() + index_of(t.w_hat, n.w);
+    const std::size_t idx = t.index(index_of(t.t_hat, n.t), index_of(t.w_hat, n.w), index_of(t.kappa_hat, n.k));
     if (t.f[idx] > 0.0) csv_fail(f, n.line, "", "duplicate grid node (t_over_r0, w_over_r0, kappa_hat)");
     t.f[idx] = n.f;
+    if (has_censored) t.censored[idx] = n.censored;
   }
   for (std::size_t k = 0; k < t.kappa_hat.size(); ++k)
     for (std::size_t i = 0; i < t.t_hat.size(); ++i)
@@ -108,14 +122,17 @@ void write_surrogate_table(const std::string& path, const SurrogateTable& table)
   std::ofstream out(path);
   if (!out) throw InputError("cannot write '" + path + "'");
   for (const auto& [k, v] : table.provenance) out << "# " << k << ": " << v << "\n";
-  out << "t_over_r0,w_over_r0,kappa_hat,f\n";
+  const bool with_censored = table.any_censored();
+  out << "t_over_r0,w_over_r0,kappa_hat,f" << (with_censored ? ",censored" : "") << "\n";
   char buf[160];
   for (std::size_t k = 0; k < table.kappa_hat.size(); ++k)
     for (std::size_t i = 0; i < table.t_hat.size(); ++i)
       for (std::size_t j = 0; j < table.w_hat.size(); ++j) {
-        std::snprintf(buf, sizeof buf, "%.10g,%.10g,%.10g,%.10g\n", table.t_hat[i], table.w_hat[j],
-                      table.kappa_hat[k], table.at(i, j, k));
+        std::snprintf(buf, sizeof buf, "%.10g,%.10g,%.10g,%.10g", table.t_hat[i], table.w_hat[j], table.kappa_hat[k],
+                      table.at(i, j, k));
         out << buf;
+        if (with_censored) out << (table.is_censored(i, j, k) ? ",1" : ",0");
+        out << "\n";
       }
 }
 
@@ -162,18 +179,20 @@ SurrogateTable make_surrogate_table(const std::vector<CriticalPressureSample>& s
                      std::to_string(t.kappa_hat.size()) + ")");
   const std::size_t n = t.t_hat.size() * t.w_hat.size() * t.kappa_hat.size();
   std::vector<double> lo(n, 1e300), hi(n, -1e300), sum(n, 0.0);
-  std::vector<int> count(n, 0);
+  std::vector<int> count(n, 0), n_censored(n, 0);
   for (std::size_t m = 0; m < samples.size(); ++m) {
     const std::size_t idx =
         (nearest(t.kappa_hat, ks[m]) * t.t_hat.size() + nearest(t.t_hat, ts[m])) * t.w_hat.size() + nearest(t.w_hat, ws[m]);
     const double f = samples[m].dp_c_pa * r0_m / samples[m].gs_n_per_m;
     sum[idx] += f;
     ++count[idx];
+    n_censored[idx] += samples[m].censored;
     lo[idx] = std::min(lo[idx], f);
     hi[idx] = std::max(hi[idx], f);
   }
   double spread = 0.0;
   t.f.resize(n);
+  t.censored.assign(n, 0);
   for (std::size_t k = 0; k < t.kappa_hat.size(); ++k)
     for (std::size_t i = 0; i < t.t_hat.size(); ++i)
       for (std::size_t j = 0; j < t.w_hat.size(); ++j) {
@@ -184,9 +203,22 @@ SurrogateTable make_surrogate_table(const std::vector<CriticalPressureSample>& s
                         t.t_hat[i] * r0_m * 1e6, t.w_hat[j] * r0_m * 1e6, t.kappa_hat[k]);
           throw InputError(buf);
         }
-        t.f[idx] = sum[idx] / count[idx];
-        spread = std::max(spread, (hi[idx] - lo[idx]) / t.f[idx]);
+        if (n_censored[idx] != 0 && n_censored[idx] != count[idx]) {
+          char buf[200];
+          std::snprintf(buf, sizeof buf, "surrogate table: at T = %.4g µm, w = %.4g µm, kappa_hat = %.4g some samples are "
+                        "lower bounds (censored) and some are critical pressures; a node is one or the other",
+                        t.t_hat[i] * r0_m * 1e6, t.w_hat[j] * r0_m * 1e6, t.kappa_hat[k]);
+          throw InputError(buf);
+        }
+        t.censored[idx] = n_censored[idx] > 0;
+        if (t.censored[idx]) {
+          t.f[idx] = hi[idx];  // every sample bounds the same F from below (DESIGN §3): the tightest
+        } else {
+          t.f[idx] = sum[idx] / count[idx];
+          spread = std::max(spread, (hi[idx] - lo[idx]) / t.f[idx]);
+        }
       }
+  if (!t.any_censored()) t.censored.clear();
   if (max_spread) *max_spread = spread;
   return t;
 }

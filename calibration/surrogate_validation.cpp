@@ -33,7 +33,10 @@ std::vector<HoldoutError> holdout_errors(const SurrogateTable& t, double r0_m) {
     for (auto k : idx[2]) sub.kappa_hat.push_back(t.kappa_hat[k]);
     for (auto k : idx[2])
       for (auto i : idx[0])
-        for (auto j : idx[1]) sub.f.push_back(t.at(i, j, k));
+        for (auto j : idx[1]) {
+          sub.f.push_back(t.at(i, j, k));
+          if (t.any_censored()) sub.censored.push_back(t.is_censored(i, j, k));
+        }
     const SurrogateModel m(sub, r0_m);
     HoldoutError e;
     e.axis = names[axis];
@@ -43,6 +46,12 @@ std::vector<HoldoutError> holdout_errors(const SurrogateTable& t, double r0_m) {
         for (std::size_t j = 0; j < n[1]; ++j) {
           const std::size_t along = axis == 0 ? i : axis == 1 ? j : k;
           if (along % 2 == 0 || along + 1 == n[axis]) continue;  // a kept node
+          // G_s = 1 N/m: the dimensionless point, in the units predict() takes.
+          if (t.is_censored(i, j, k) ||
+              m.predict({t.t_hat[i] * r0_m, t.w_hat[j] * r0_m, 1.0, t.kappa_hat[k] * r0_m * r0_m}).censored) {
+            ++e.n_censored_skipped;
+            continue;
+          }
           const double rel = std::abs(m.f(t.t_hat[i], t.w_hat[j], t.kappa_hat[k]) / t.at(i, j, k) - 1.0);
           sum2 += rel * rel;
           ++e.n_held_out;

@@ -36,6 +36,13 @@ json configuration(json evaluation, json bisection) {
   return evaluation;
 }
 
+// The guard a failure tripped ("guard 'mach' tripped at step …" → "mach"), "" if none.
+std::string guard_of(const std::string& status) {
+  const auto g = status.find("guard '");
+  if (g == std::string::npos) return {};
+  return status.substr(g + 7, status.find('\'', g + 7) - (g + 7));
+}
+
 // "guard 'mach' tripped at step …" → "guard 'mach'", to name a failure in one line.
 std::string short_status(const std::string& status) {
   const auto g = status.find("guard '");
@@ -47,11 +54,13 @@ struct Point {
   json scene;
   std::vector<const StoredCriticalRow*> converged;
   int used_retries = -1;  // undecided retries of the latest converged row (the one used)
-  std::vector<std::string> failures;
+  std::vector<const StoredCriticalRow*> failures;
+  int failure_retries = -1;  // undecided retries of the latest failed row
 };
 }  // namespace
 
-TableFromStore table_from_store(const std::vector<StoredCriticalRow>& rows, const std::string& command) {
+TableFromStore table_from_store(const std::vector<StoredCriticalRow>& rows, const std::string& command,
+                                const std::vector<std::string>& censor_guards) {
   if (rows.empty()) throw InputError("--db: the database holds no finished point");
   json config0;
   std::map<std::string, Point> points;  // keyed by the coordinates, printed exactly
@@ -88,7 +97,8 @@ TableFromStore table_from_store(const std::vector<StoredCriticalRow>& rows, cons
       pt.converged.push_back(&r);
       pt.used_retries = bisection.value("undecided_retries", -1);
     } else {
-      pt.failures.push_back(r.result.status);
+      pt.failures.push_back(&r);
+      pt.failure_retries = bisection.value("undecided_retries", -1);
     }
   }
 
@@ -99,13 +109,31 @@ TableFromStore table_from_store(const std::vector<StoredCriticalRow>& rows, cons
   int n_missing = 0;
   for (const auto& [key, pt] : points) {
     if (pt.converged.empty()) {
-      missing += "\n  " + label(pt.scene) + ": " + (pt.failures.empty() ? "no result" : pt.failures.back());
+      const StoredCriticalRow* last = pt.failures.empty() ? nullptr : pt.failures.back();
+      const std::string guard = last ? guard_of(last->result.status) : std::string();
+      // Highest blocked pressure over every attempt: a blocked run is an outcome whichever attempt ran it.
+      double blocked_pa = 0.0;
+      for (const auto* f : pt.failures) blocked_pa = std::max(blocked_pa, f->result.lo_pa);
+      if (!guard.empty() && blocked_pa > 0.0 &&
+          std::find(censor_guards.begin(), censor_guards.end(), guard) != censor_guards.end()) {
+        char note[200];
+        std::snprintf(note, sizeof note, ": censored, blocked up to %.6g Pa, then guard '%s' (%zu attempt(s)); carried as a lower bound",
+                      blocked_pa, guard.c_str(), pt.failures.size());
+        out.notes.push_back(label(pt.scene) + note);
+        by_retries[pt.failure_retries].push_back(label(pt.scene));
+        const json& s = pt.scene;
+        samples.push_back({s["t-um"].get<double>() * 1e-6, s["w-um"].get<double>() * 1e-6,
+                           s["gs-n-per-m"].get<double>(), s["kappa-j"].get<double>(), blocked_pa, true});
+        ++out.censored;
+        continue;
+      }
+      missing += "\n  " + label(pt.scene) + ": " + (last ? last->result.status : std::string("no result"));
       ++n_missing;
       continue;
     }
     const StoredCriticalRow& use = *pt.converged.back();  // rows are oldest first
     if (!pt.failures.empty())
-      out.notes.push_back(label(pt.scene) + ": converged on a rerun after " + short_status(pt.failures.front()));
+      out.notes.push_back(label(pt.scene) + ": converged on a rerun after " + short_status(pt.failures.front()->result.status));
     if (pt.converged.size() > 1) {
       std::string values;
       for (const auto* c : pt.converged) {
@@ -125,7 +153,8 @@ TableFromStore table_from_store(const std::vector<StoredCriticalRow>& rows, cons
     throw NumericalError("table_point_failed", n_missing,
                          std::to_string(n_missing) + " point(s) have no converged result; no table written (rerun them, "
                                                      "e.g. `pcrit sweep` over that one point with the same options and --db, and another --dp-guess-pa or, "
-                                                     "if undecided, more --undecided-retries):" +
+                                                     "if undecided, more --undecided-retries; or, where a study showed a guard's trip is "
+                                                     "the physical outcome, --censor GUARD):" +
                              missing);
   out.points = static_cast<int>(samples.size());
 

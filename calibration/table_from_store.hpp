@@ -17,13 +17,20 @@ namespace pcrit::calib {
 
 struct TableFromStore {
   SurrogateTable table;
-  std::vector<std::string> notes;  // retried points, points with more than one converged result
+  std::vector<std::string> notes;  // retried points, points with more than one converged result, censored points
   int points = 0;                  // distinct (T, w, G_s, κ) points used
+  int censored = 0;                // of which censored nodes (see below)
 };
 
 // InputError (exit 2) for mixed configurations, rows whose key was never described, or a grid
 // that is not full; NumericalError (exit 3) naming every point with no converged result.
 // `command` goes into the provenance (sweep_table_provenance).
-TableFromStore table_from_store(const std::vector<StoredCriticalRow>& rows, const std::string& command);
+// `censor_guards` (e.g. {"membrane_stretch"}): a point with no converged result whose latest
+// attempt tripped one of these guards, after a blocked run, becomes a censored node at its highest
+// blocked pressure (surrogate_table.hpp): the model's "no passage without tearing the membrane"
+// (docs/model.md). Only what the caller names: a guard is a physical outcome only where a study
+// showed it is one (docs/results.md, session 18, for the membrane-stretch guard at the corner).
+TableFromStore table_from_store(const std::vector<StoredCriticalRow>& rows, const std::string& command,
+                                const std::vector<std::string>& censor_guards = {});
 
 }  // namespace pcrit::calib

@@ -20,7 +20,7 @@ class CoupledEvaluator : public OutcomeEvaluator {
                                    : warm ? std::make_unique<CellRun>(*blocked_, s)
                                           : std::make_unique<CellRun>(s, opt_.run);
     undecided_.reset();
-    const RunSummary r = run->run(t_max_factor, nullptr, opt_.progress);
+    const RunSummary r = run->run(t_max_factor, nullptr, opt_.progress_interval_s);
     Evaluation ev;
     ev.dp_pa = dp_pa;
     ev.outcome = r.outcome;

@@ -10,7 +10,7 @@ namespace pcrit {
 struct CoupledEvaluatorOptions {
   RunOptions run;
   bool warm_start = false;
-  bool progress = false;
+  double progress_interval_s = 0.0;  // > 0: each run's progress on stderr (CellRun::run); not in the key
 };
 
 EvaluatorFactory coupled_evaluator_factory(const CoupledEvaluatorOptions& options);

@@ -138,7 +138,7 @@ void clear_extra_forces(sph::Particles& p) {
 }
 }  // namespace
 
-RunSummary CellRun::run(double t_max_factor, RunObserver* observer, bool show_progress) {
+RunSummary CellRun::run(double t_max_factor, RunObserver* observer, double progress_interval_s) {
   const auto wall0 = std::chrono::steady_clock::now();
   CellInFunnel& sys = *sys_;
   sph::FluidSolver& fluid = *sys.fluid;
@@ -199,7 +199,8 @@ RunSummary CellRun::run(double t_max_factor, RunObserver* observer, bool show_pr
   const double x_start = clock.x_start;
   clock.undecided = false;  // a guard thrown below leaves nothing to go on from
 
-  Progress progress("simulate ΔP = " + std::to_string(scene_.dp_pa).substr(0, 5) + " Pa", 10.0, show_progress);
+  Progress progress("simulate ΔP = " + std::to_string(scene_.dp_pa).substr(0, 5) + " Pa", progress_interval_s,
+                    progress_interval_s > 0.0);
   Vec3List f_hydro(nv);
   const MembraneBarrier barrier(model.mesh(), sys.vertex_id, fluid.particles().size());
   const std::size_t n_moving = fluid.particles().count(sph::kMovingPhases);
@@ -228,8 +229,8 @@ RunSummary CellRun::run(double t_max_factor, RunObserver* observer, bool show_pr
     const Outcome o = detector.record(t, s.centre_m.x(), s.x_min_m, s.x_max_m);
     const double along = (s.centre_m.x() - x_start) / (crit.x_tip_m + r0 - x_start);
     char status[160];
-    std::snprintf(status, sizeof status, "t = %.4f s, x_c = %.2f µm, u_c = %.1f µm/s", t, s.centre_m.x() / kUm,
-                  s.velocity_m_per_s.x() / kUm);
+    std::snprintf(status, sizeof status, "t = %.4f s, x_c = %.2f µm, u_c = %.1f µm/s, area %+.1f %%, max strain %.2f", t,
+                  s.centre_m.x() / kUm, s.velocity_m_per_s.x() / kUm, 100.0 * s.errors.area_error, s.errors.max_strain);
     progress.update(std::max(t / t_max, along), status);
     return o;
   };

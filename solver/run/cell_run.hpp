@@ -82,8 +82,9 @@ class CellRun {
   // t_max · t_max_factor: the same steps, bit for bit, as one run to that time, so a longer
   // retry (the bisection's undecided policy) does not repeat what was simulated. The summary
   // covers the whole run from t = 0 except wall_s, which is this call's. After an outcome,
-  // a call starts the clock again from the current state.
-  RunSummary run(double t_max_factor = 1.0, RunObserver* observer = nullptr, bool progress = false);
+  // a call starts the clock again from the current state. progress_interval_s > 0: progress on
+  // stderr, a bar on a terminal, else a plain line at most every progress_interval_s of wall time.
+  RunSummary run(double t_max_factor = 1.0, RunObserver* observer = nullptr, double progress_interval_s = 0.0);
   const CellInFunnel& system() const { return *sys_; }
 
  private:

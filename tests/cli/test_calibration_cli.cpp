@@ -67,6 +67,35 @@ TEST(CalibrationCli, PredictOutsideTheTableWarnsWithDistance) {
   EXPECT_GT(read_json(tmp("o.json"))["outside_table_distance"].get<double>(), 0.0);
 }
 
+TEST(CalibrationCli, PredictInACensoredCellGivesNoValueOnlyTheBound) {
+  // The stand-in table with its corner node (T 2.6, w 1.7 µm) censored on every κ̂ slice.
+  pcrit::calib::SurrogateTable t = pcrit::calib::load_surrogate_table(src("data/surrogate/standin_synthetic.csv"));
+  t.censored.assign(t.f.size(), 0);
+  for (std::size_t k = 0; k < t.kappa_hat.size(); ++k) t.censored[t.index(0, 0, k)] = 1;
+  pcrit::calib::write_surrogate_table(tmp("censored_table.csv"), t);
+  const std::string args = "predict --table " + tmp("censored_table.csv") + " --gs-n-per-m 5e-6 --kappa-j 2e-19";
+  CliRun r = run(args + " --t-um 2.7 --w-um 1.75 --json " + tmp("c.json"));
+  ASSERT_EQ(r.rc, 0) << r.out;
+  EXPECT_NE(r.out.find("dp_c_pa ≥ "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("warning"), std::string::npos) << r.out;
+  auto j = read_json(tmp("c.json"));
+  EXPECT_TRUE(j["dp_c_pa"].is_null());
+  EXPECT_TRUE(j["censored"].get<bool>());
+  EXPECT_GT(j["dp_c_lower_bound_pa"].get<double>(), 0.0);
+  r = run(args + " --t-um 3 --w-um 2.4 --json " + tmp("u.json"));
+  ASSERT_EQ(r.rc, 0) << r.out;
+  j = read_json(tmp("u.json"));
+  EXPECT_NEAR(j["dp_c_pa"].get<double>(), 4.56, 0.02);
+  EXPECT_FALSE(j["censored"].get<bool>());
+  EXPECT_TRUE(j["dp_c_lower_bound_pa"].is_null());
+}
+
+TEST(CalibrationCli, TableCensorsOnlyTheMembranesOwnGuards) {
+  const CliRun r = run("table --db " + src("data/sweeps/sph_d03.sqlite") + " --out " + tmp("t.csv") + " --censor mach");
+  EXPECT_EQ(r.rc, 2) << r.out;
+  EXPECT_NE(r.out.find("--censor"), std::string::npos) << r.out;
+}
+
 TEST(CalibrationCli, SphFitIsRefusedWithTheWayToDoIt) {
   const CliRun r = run("fit --data " + src("data/measured/synthetic_example.csv") + " --model sph");
   EXPECT_EQ(r.rc, 2) << r.out;

@@ -6,6 +6,7 @@
 
 #include "solver/common/errors.hpp"
 #include "solver/common/interrupt.hpp"
+#include "solver/critical/coupled_evaluator.hpp"
 #include "solver/critical/critical_pressure.hpp"
 #include "solver/run/cell_run.hpp"
 
@@ -277,6 +278,16 @@ TEST(CriticalPressure, KeyHoldsTheFluidWallSpringRamp) {
   unramped.ramp_fluid_wall_spring = false;
   const Scene s;
   EXPECT_NE(evaluation_key(s, ramped.to_json()), evaluation_key(s, unramped.to_json()));
+}
+
+// How often a run reports progress changes nothing it computes: the same key, so a sweep resumed
+// with another --progress-s is served its stored runs.
+TEST(CriticalPressure, KeyIgnoresTheProgressInterval) {
+  CoupledEvaluatorOptions quiet, chatty;
+  chatty.progress_interval_s = 5.0;
+  const Scene s;
+  EXPECT_EQ(evaluation_key(s, coupled_evaluator_factory(quiet).run_options),
+            evaluation_key(s, coupled_evaluator_factory(chatty).run_options));
 }
 
 }  // namespace

@@ -100,6 +100,44 @@ TEST(TableFromStore, APointWithoutAConvergedResultIsANumericalFailure) {
   }
 }
 
+// A stored failure as the narrow column's corner has it: blocked up to lo_pa, then the guard.
+StoredCriticalRow torn(double t_um, double w_um, double kappa_j, double blocked_pa, const std::string& guard,
+                       double initial_dp_pa = 3.0) {
+  StoredCriticalRow r = row(t_um, w_um, kappa_j, 0.0, false, 0.3, initial_dp_pa);
+  r.result.lo_pa = blocked_pa;
+  r.result.hi_pa = 0.0;
+  r.result.status = "numerical_failure (numerical failure: guard '" + guard + "' tripped at step 186754: …)";
+  return r;
+}
+
+TEST(TableFromStore, ATornPointIsACensoredNodeOnlyWhereTheCallerNamesTheGuard) {
+  std::vector<StoredCriticalRow> rows = grid();
+  // T 2.6, w 2.4, κ 1e-19 (the grid's first row): two attempts, blocked up to 46.3 and 45.1 Pa.
+  rows[0] = torn(2.6, 2.4, 1e-19, 46.3, "membrane_stretch");
+  rows.push_back(torn(2.6, 2.4, 1e-19, 45.1, "membrane_stretch", 2.5));
+  EXPECT_THROW(table_from_store(rows, "c"), NumericalError);                  // not named: a failure
+  EXPECT_THROW(table_from_store(rows, "c", {"area_drift"}), NumericalError);  // another guard named
+  const TableFromStore t = table_from_store(rows, "c", {"membrane_stretch"});
+  EXPECT_EQ(t.points, 8);
+  EXPECT_EQ(t.censored, 1);
+  EXPECT_TRUE(t.table.is_censored(0, 0, 0));
+  EXPECT_FALSE(t.table.is_censored(1, 0, 0));
+  EXPECT_NEAR(t.table.at(0, 0, 0), 46.3 * 3.9e-6 / 5e-6, 1e-9);  // the highest blocked pressure of both attempts
+  ASSERT_EQ(t.notes.size(), 1u);
+  EXPECT_EQ(t.notes[0],
+            "T 2.6 µm, w 2.4 µm, G_s 5e-06 N/m, κ 1e-19 J: censored, blocked up to 46.3 Pa, then guard "
+            "'membrane_stretch' (2 attempt(s)); carried as a lower bound");
+  // A torn point that never blocked has no bound: still a failure.
+  rows = grid();
+  rows[0] = torn(2.6, 2.4, 1e-19, 0.0, "membrane_stretch");
+  EXPECT_THROW(table_from_store(rows, "c", {"membrane_stretch"}), NumericalError);
+  // The latest attempt decides: a numerical guard after the torn one is a failure.
+  rows = grid();
+  rows[0] = torn(2.6, 2.4, 1e-19, 46.3, "membrane_stretch");
+  rows.push_back(torn(2.6, 2.4, 1e-19, 40.0, "mach", 2.5));
+  EXPECT_THROW(table_from_store(rows, "c", {"membrane_stretch"}), NumericalError);
+}
+
 TEST(TableFromStore, MixedConfigurationsAndMissingInputsAreRefused) {
   std::vector<StoredCriticalRow> rows = grid();
   rows.push_back(row(3.3, 2.4, 1e-19, 5.0, true, 0.2));  // another resolution
