@@ -1,5 +1,6 @@
 #include "solver/run/run_output.hpp"
 
+#include <cmath>
 #include <filesystem>
 #include <iomanip>
 
@@ -43,9 +44,16 @@ void RunOutputWriter::write_frame(const CellInFunnel& sys, double t) {
   VtpData q;
   std::vector<double> phase, pressure;
   Vec3List vel;
+  // The fluid is periodic in x and its particles are stored wrapped; the cell's own particles
+  // (cytoplasm, membrane) are written at the image nearest the cell's centre, unwrapped like the
+  // membrane frame, so that a cell past the period's end is drawn in one piece where it is.
+  const double period_m = sys.funnel.length_m(), centre_x_m = sys.centre_m().x();
   for (std::size_t i = 0; i < p.size(); ++i) {
     if (p.phase[i] == sph::Phase::Wall) continue;
-    q.points_m.push_back(p.position(i));
+    Vec3 x = p.position(i);
+    if (p.phase[i] == sph::Phase::Cytoplasm || p.phase[i] == sph::Phase::Membrane)
+      x.x() += period_m * std::nearbyint((centre_x_m - x.x()) / period_m);
+    q.points_m.push_back(x);
     vel.push_back(p.velocity(i));
     phase.push_back(static_cast<double>(p.phase[i]));
     pressure.push_back(p.p_pa[i]);
