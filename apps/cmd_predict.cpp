@@ -51,7 +51,7 @@ Command register_predict(CLI::App& app) {
             const calib::DesignPoint p{scene->geometry.t_m, scene->geometry.w_m, scene->membrane.gs_n_per_m,
                                        scene->membrane.kappa_j};
             const calib::Prediction r = model->predict(p);
-            if (r.outside_distance > 0.0 || r.censored) std::fprintf(stderr, "pcrit: warning: %s\n", r.note.c_str());
+            if (r.has_note()) std::fprintf(stderr, "pcrit: warning: %s\n", r.note.c_str());
             std::printf("dp_c_pa %s%.6g  (model %s, T = %.4g µm, w = %.4g µm, G_s = %.4g N/m, κ = %.4g J)\n",
                         r.censored ? "≥ " : "", r.dp_c_pa,
                         model->name().c_str(), p.t_m * 1e6, p.w_m * 1e6, p.gs_n_per_m, p.kappa_j);

@@ -6,7 +6,7 @@ namespace pcrit::calib {
 
 double CriticalPressureModel::dp_c_pa(const DesignPoint& p) const {
   Prediction r = predict(p);
-  if (r.outside_distance > 0.0 || r.censored) {
+  if (r.has_note()) {
     const std::string msg = "warning: " + name() + ": " + r.note;
     if (sink_)
       sink_(msg);

@@ -28,6 +28,8 @@ struct Prediction {
   double outside_distance = 0.0;  // dimensionless, relative to the domain's span; 0 inside
   std::string note;
   bool censored = false;
+  // Whether `note` says something the caller must pass on (outside the domain, or censored).
+  bool has_note() const { return outside_distance > 0.0 || censored; }
 };
 
 // Range of κ̂ = κ/(G_s R0²) over which a model is defined (fits keep κ̂ inside it).

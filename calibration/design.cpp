@@ -105,7 +105,7 @@ DesignResult optimise_design(const CriticalPressureModel& model, const DesignOpt
     for (double w : {o.w_lo_m, o.w_hi_m})
       for (double g : {o.healthy_gs_n_per_m * (1 - o.spread_cv), o.stiff_gs_n_per_m * (1 + o.spread_cv)}) {
         const Prediction p = model.predict({t, w, g, o.kappa_j});
-        if (p.outside_distance > 0.0 || p.censored) {
+        if (p.has_note()) {
           char buf[120];
           std::snprintf(buf, sizeof buf, "at T = %.3g µm, w = %.3g µm, G_s = %.3g N/m: ", t * 1e6, w * 1e6, g);
           r.warnings.push_back(buf + p.note);

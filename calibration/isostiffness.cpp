@@ -35,7 +35,7 @@ IsostiffnessCurves isostiffness_curves(const CriticalPressureModel& model, doubl
     for (double w : c.w_m) {
       const DesignPoint p{t_m, w, g, kappa_j};
       const Prediction pr = model.predict(p);
-      if ((pr.outside_distance > 0.0 || pr.censored) && !warned) {
+      if (pr.has_note() && !warned) {
         model.dp_c_pa(p);  // reports through the model's warning sink, once
         warned = true;
       }

@@ -181,8 +181,7 @@ SurrogateTable make_surrogate_table(const std::vector<CriticalPressureSample>& s
   std::vector<double> lo(n, 1e300), hi(n, -1e300), sum(n, 0.0);
   std::vector<int> count(n, 0), n_censored(n, 0);
   for (std::size_t m = 0; m < samples.size(); ++m) {
-    const std::size_t idx =
-        (nearest(t.kappa_hat, ks[m]) * t.t_hat.size() + nearest(t.t_hat, ts[m])) * t.w_hat.size() + nearest(t.w_hat, ws[m]);
+    const std::size_t idx = t.index(nearest(t.t_hat, ts[m]), nearest(t.w_hat, ws[m]), nearest(t.kappa_hat, ks[m]));
     const double f = samples[m].dp_c_pa * r0_m / samples[m].gs_n_per_m;
     sum[idx] += f;
     ++count[idx];
@@ -196,7 +195,7 @@ SurrogateTable make_surrogate_table(const std::vector<CriticalPressureSample>& s
   for (std::size_t k = 0; k < t.kappa_hat.size(); ++k)
     for (std::size_t i = 0; i < t.t_hat.size(); ++i)
       for (std::size_t j = 0; j < t.w_hat.size(); ++j) {
-        const std::size_t idx = (k * t.t_hat.size() + i) * t.w_hat.size() + j;
+        const std::size_t idx = t.index(i, j, k);
         if (count[idx] == 0) {
           char buf[200];
           std::snprintf(buf, sizeof buf, "surrogate table: grid incomplete, no sample at T = %.4g µm, w = %.4g µm, kappa_hat = %.4g",

@@ -20,6 +20,7 @@ std::vector<HoldoutError> holdout_errors(const SurrogateTable& t, double r0_m) {
   std::vector<HoldoutError> out;
   const std::size_t n[3] = {t.t_hat.size(), t.w_hat.size(), t.kappa_hat.size()};
   const char* names[3] = {"t_over_r0", "w_over_r0", "kappa_hat"};
+  const bool with_censored = t.any_censored();
   for (int axis = 0; axis < 3; ++axis) {
     if (n[axis] < 3) continue;  // nothing interior to drop
     std::vector<std::size_t> idx[3];
@@ -35,7 +36,7 @@ std::vector<HoldoutError> holdout_errors(const SurrogateTable& t, double r0_m) {
       for (auto i : idx[0])
         for (auto j : idx[1]) {
           sub.f.push_back(t.at(i, j, k));
-          if (t.any_censored()) sub.censored.push_back(t.is_censored(i, j, k));
+          if (with_censored) sub.censored.push_back(t.is_censored(i, j, k));
         }
     const SurrogateModel m(sub, r0_m);
     HoldoutError e;
@@ -47,8 +48,8 @@ std::vector<HoldoutError> holdout_errors(const SurrogateTable& t, double r0_m) {
           const std::size_t along = axis == 0 ? i : axis == 1 ? j : k;
           if (along % 2 == 0 || along + 1 == n[axis]) continue;  // a kept node
           // G_s = 1 N/m: the dimensionless point, in the units predict() takes.
-          if (t.is_censored(i, j, k) ||
-              m.predict({t.t_hat[i] * r0_m, t.w_hat[j] * r0_m, 1.0, t.kappa_hat[k] * r0_m * r0_m}).censored) {
+          if (with_censored && (t.is_censored(i, j, k) ||
+                                m.predict({t.t_hat[i] * r0_m, t.w_hat[j] * r0_m, 1.0, t.kappa_hat[k] * r0_m * r0_m}).censored)) {
             ++e.n_censored_skipped;
             continue;
           }

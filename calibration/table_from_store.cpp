@@ -45,9 +45,8 @@ std::string guard_of(const std::string& status) {
 
 // "guard 'mach' tripped at step …" → "guard 'mach'", to name a failure in one line.
 std::string short_status(const std::string& status) {
-  const auto g = status.find("guard '");
-  if (g == std::string::npos) return status.substr(0, 60);
-  return status.substr(g, status.find('\'', g + 7) + 1 - g);
+  const std::string guard = guard_of(status);
+  return guard.empty() ? status.substr(0, 60) : "guard '" + guard + "'";
 }
 
 struct Point {
@@ -103,6 +102,10 @@ TableFromStore table_from_store(const std::vector<StoredCriticalRow>& rows, cons
   }
 
   TableFromStore out;
+  auto sample = [](const json& s, double dp_pa, bool censored) {
+    return CriticalPressureSample{s["t-um"].get<double>() * 1e-6, s["w-um"].get<double>() * 1e-6,
+                                  s["gs-n-per-m"].get<double>(), s["kappa-j"].get<double>(), dp_pa, censored};
+  };
   std::map<int, std::vector<std::string>> by_retries;  // undecided retries of the rows used → their points
   std::vector<CriticalPressureSample> samples;
   std::string missing;
@@ -121,9 +124,7 @@ TableFromStore table_from_store(const std::vector<StoredCriticalRow>& rows, cons
                       blocked_pa, guard.c_str(), pt.failures.size());
         out.notes.push_back(label(pt.scene) + note);
         by_retries[pt.failure_retries].push_back(label(pt.scene));
-        const json& s = pt.scene;
-        samples.push_back({s["t-um"].get<double>() * 1e-6, s["w-um"].get<double>() * 1e-6,
-                           s["gs-n-per-m"].get<double>(), s["kappa-j"].get<double>(), blocked_pa, true});
+        samples.push_back(sample(pt.scene, blocked_pa, true));
         ++out.censored;
         continue;
       }
@@ -145,9 +146,7 @@ TableFromStore table_from_store(const std::vector<StoredCriticalRow>& rows, cons
                           " Pa), the latest used");
     }
     by_retries[pt.used_retries].push_back(label(pt.scene));
-    const json& s = pt.scene;
-    samples.push_back({s["t-um"].get<double>() * 1e-6, s["w-um"].get<double>() * 1e-6, s["gs-n-per-m"].get<double>(),
-                       s["kappa-j"].get<double>(), use.result.dp_c_pa});
+    samples.push_back(sample(pt.scene, use.result.dp_c_pa, false));
   }
   if (n_missing > 0)
     throw NumericalError("table_point_failed", n_missing,
