@@ -6,11 +6,17 @@ void add_model_options(CLI::App* sub, std::shared_ptr<calib::ModelChoice> choice
                        bool with_tension) {
   choice->name = models.front();
   sub->add_option("--model", choice->name, "critical-pressure model")->check(CLI::IsMember(models))->capture_default_str();
-  sub->add_option("--table", choice->table_path,
+  sub->add_option("--table", choice->table_paths,
                   "surrogate table: CSV t_over_r0,w_over_r0,kappa_hat,f with provenance comments "
-                  "(e.g. data/surrogate/standin_synthetic.csv, SYNTHETIC)")
+                  "(e.g. data/surrogate/standin_synthetic.csv, SYNTHETIC); several (repeat --table) are one model "
+                  "that answers each (T, w) from the finest table holding it, never a blend (docs/model.md)")
       ->check(CLI::ExistingFile);
   if (with_tension) add_young_laplace_options(sub, choice);
+}
+
+nlohmann::json tables_json(const calib::ModelChoice& choice) {
+  if (choice.table_paths.size() == 1) return choice.table_paths[0];
+  return choice.table_paths;
 }
 
 void add_young_laplace_options(CLI::App* sub, std::shared_ptr<calib::ModelChoice> choice) {

@@ -3,6 +3,7 @@
 // --rear-radius-um), bound to one ModelChoice, so every subcommand spells them alike.
 #include <CLI/CLI.hpp>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -13,6 +14,10 @@ namespace pcrit::cli {
 // `models` lists the --model values this subcommand accepts (first = default).
 void add_model_options(CLI::App* sub, std::shared_ptr<calib::ModelChoice> choice, const std::vector<std::string>& models,
                        bool with_tension);
+
+// The JSON value naming the --table(s): the path as a string for one table (as scripts read it),
+// a list of paths for several.
+nlohmann::json tables_json(const calib::ModelChoice& choice);
 
 // --tension-n-per-m and --rear-radius-um only.
 void add_young_laplace_options(CLI::App* sub, std::shared_ptr<calib::ModelChoice> choice);

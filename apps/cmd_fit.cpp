@@ -100,7 +100,7 @@ Command register_fit(CLI::App& app) {
                                 {"r0_m", opt.r0_m},
                                 {"groups", groups},
                                 {"png", plotted ? *png_path : std::string()}};
-            if (choice->name == "surrogate") j["table"] = choice->table_path;
+            if (choice->name == "surrogate") j["table"] = tables_json(*choice);
             j["wall_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
             write_json(*json_path, j);
             return 0;

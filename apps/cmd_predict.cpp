@@ -31,8 +31,10 @@ Command register_predict(CLI::App& app) {
             const auto t0 = std::chrono::steady_clock::now();
             validate_scene(*scene);
             if (*check_table) {
-              if (choice->table_path.empty()) throw InputError("--check-table: needs --table");
-              const auto table = calib::load_surrogate_table(choice->table_path);
+              if (choice->table_paths.size() != 1)
+                throw InputError("--check-table: needs exactly one --table (it checks one table's interpolation; got " +
+                                 std::to_string(choice->table_paths.size()) + ")");
+              const auto table = calib::load_surrogate_table(choice->table_paths[0]);
               nlohmann::json axes = nlohmann::json::array();
               for (const auto& e : calib::holdout_errors(table, scene->membrane.shape.r0_m)) {
                 std::printf("%-10s held out %4d nodes: max |rel. error| %.3e (at t %.4g, w %.4g, kappa_hat %.4g), rms %.3e\n",
@@ -44,7 +46,7 @@ Command register_predict(CLI::App& app) {
                 axes.push_back({{"axis", e.axis}, {"n_held_out", e.n_held_out}, {"max_rel_error", e.max_rel},
                                 {"rms_rel_error", e.rms_rel}, {"n_censored_skipped", e.n_censored_skipped}});
               }
-              write_json(*json_path, {{"table", choice->table_path}, {"holdout", axes}});
+              write_json(*json_path, {{"table", choice->table_paths[0]}, {"holdout", axes}});
               return 0;
             }
             auto model = calib::make_model(*choice, *scene);
@@ -68,7 +70,12 @@ Command register_predict(CLI::App& app) {
                                 {"outside_table_distance", r.outside_distance},
                                 {"warning", r.note}};
             if (choice->name == "young-laplace") j["tension_n_per_m"] = choice->tension_n_per_m;
-            if (choice->name == "surrogate") j["table"] = choice->table_path;
+            if (choice->name == "surrogate") {
+              j["table"] = tables_json(*choice);
+              // With several tables: the one that answered (a seam between resolutions is a step).
+              const std::string used = model->source_at(p.t_m, p.w_m);
+              if (!used.empty()) j["table_used"] = used;
+            }
             j["wall_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
             write_json(*json_path, j);
             return 0;

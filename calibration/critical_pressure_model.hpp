@@ -1,6 +1,7 @@
 #pragma once
 // The one interface calibration and design see (DESIGN §1, §6): ΔP_c(T, w, G_s, κ).
-// Implementations: SurrogateModel (interpolated SPH table), YoungLaplaceModel (Eq. 1),
+// Implementations: SurrogateModel (interpolated SPH table), SurrogateSet (several tables of
+// different resolution), YoungLaplaceModel (Eq. 1),
 // SphCriticalPressureModel (adapter around the SPH bisection, wired by the lead).
 // Fits and design run the same code whichever model sits behind this interface.
 #include <functional>
@@ -51,6 +52,9 @@ class CriticalPressureModel {
   // Whether predictions at this (T, w) are censored for some κ̂ of the model's range (a fit,
   // which moves κ̂, cannot use a measurement there). Empty = never; else says why.
   virtual std::string censored_at(double /*t_m*/, double /*w_m*/) const { return {}; }
+  // Which of its parts answers at this (T, w), for a model made of several (a SurrogateSet:
+  // tables of different resolution); empty for a model of one part.
+  virtual std::string source_at(double /*t_m*/, double /*w_m*/) const { return {}; }
 
   // predict() and, when the point lies outside the domain or is censored, hand the note to the
   // warning sink (default: standard error).

@@ -37,6 +37,18 @@ GroupFit fit_group(const CriticalPressureModel& model, const std::vector<Measure
     std::snprintf(where, sizeof where, "data line %d (T %.4g µm, w %.4g µm): ", m.line, m.t_m * 1e6, m.w_m * 1e6);
     out.warnings.push_back(where + std::string("left out of the fit, the model has only a lower bound there: ") + why);
   }
+  for (const auto& m : data) {
+    const std::string source = model.source_at(m.t_m, m.w_m);
+    if (!source.empty()) ++out.points_per_table[source];
+  }
+  if (out.points_per_table.size() > 1) {
+    std::string parts;
+    for (const auto& [source, n] : out.points_per_table)
+      parts += (parts.empty() ? "" : ", ") + source + ": " + std::to_string(n) + " point(s)";
+    out.warnings.push_back("the points are answered by different tables (" + parts +
+                           "); the model steps where the answer changes table, by the tables' resolution bias "
+                           "(docs/model.md, \"Tables of different resolution\")");
+  }
   const std::string group = all_data.empty() ? std::string() : all_data[0].group;
   if (data.size() < 2)
     throw InputError("fit: group '" + group + "' has " + std::to_string(data.size()) + " point(s)" +
@@ -201,6 +213,7 @@ nlohmann::json to_json(const GroupFit& f) {
       {"bic_young_laplace", f.young_laplace_ic.bic},
       {"points", points},
       {"excluded_lines", f.excluded_lines},
+      {"points_per_table", f.points_per_table},
       {"warnings", f.warnings},
       {"wall_s", f.wall_s},
   };

@@ -4,6 +4,7 @@
 // data, residuals and information criteria side by side.
 #include <array>
 #include <nlohmann/json.hpp>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -53,6 +54,9 @@ struct GroupFit {
   std::vector<double> model_dp_pa, young_laplace_dp_pa;
   std::vector<Measurement> data;  // the points fitted
   std::vector<int> excluded_lines;  // data lines left out: the model is censored there
+  // Points per part of a model made of several (CriticalPressureModel::source_at, e.g. tables of
+  // different resolution); empty for a model of one part.
+  std::map<std::string, int> points_per_table;
   std::vector<std::string> warnings;
   double wall_s = 0.0;
 };

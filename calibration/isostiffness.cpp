@@ -28,6 +28,7 @@ IsostiffnessCurves isostiffness_curves(const CriticalPressureModel& model, doubl
   c.kappa_j = kappa_j;
   c.gs_n_per_m = gs_n_per_m;
   for (int j = 0; j < n_w; ++j) c.w_m.push_back(w_lo_m + (w_hi_m - w_lo_m) * j / (n_w - 1));
+  for (double w : c.w_m) c.source.push_back(model.source_at(t_m, w));
   bool warned = false;
   for (double g : gs_n_per_m) {
     std::vector<double> row;
@@ -54,11 +55,13 @@ void write_isostiffness_csv(const std::string& path, const IsostiffnessCurves& c
   out << "# iso-stiffness curves from model '" << model_name << "': T = " << c.t_m * 1e6 << " um, kappa = " << c.kappa_j
       << " J\n";
   const bool with_censored = c.any_censored();
+  bool with_source = false;
+  for (const auto& s : c.source) with_source |= !s.empty();
   out << "w_um";
   for (double g : c.gs_n_per_m) out << ",dp_c_pa_gs_" << g * 1e6 << "_uN_per_m";
   if (with_censored)
     for (double g : c.gs_n_per_m) out << ",censored_gs_" << g * 1e6 << "_uN_per_m";
-  out << "\n";
+  out << (with_source ? ",table\n" : "\n");
   char buf[64];
   for (std::size_t j = 0; j < c.w_m.size(); ++j) {
     std::snprintf(buf, sizeof buf, "%.5f", c.w_m[j] * 1e6);
@@ -69,6 +72,7 @@ void write_isostiffness_csv(const std::string& path, const IsostiffnessCurves& c
     }
     if (with_censored)
       for (std::size_t k = 0; k < c.gs_n_per_m.size(); ++k) out << (c.censored[k][j] ? ",1" : ",0");
+    if (with_source) out << "," << c.source[j];
     out << "\n";
   }
 }

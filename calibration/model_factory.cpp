@@ -2,6 +2,7 @@
 
 #include "calibration/sph_model.hpp"
 #include "calibration/surrogate_model.hpp"
+#include "calibration/surrogate_set.hpp"
 #include "calibration/young_laplace.hpp"
 #include "solver/common/errors.hpp"
 
@@ -10,10 +11,14 @@ namespace pcrit::calib {
 std::unique_ptr<CriticalPressureModel> make_model(const ModelChoice& c, const Scene& scene) {
   const double r0_m = scene.membrane.shape.r0_m;
   if (c.name == "surrogate") {
-    if (c.table_path.empty())
+    if (c.table_paths.empty())
       throw InputError("--table: required with --model surrogate (a CSV t_over_r0,w_over_r0,kappa_hat,f, e.g. "
                        "data/surrogate/standin_synthetic.csv)");
-    return std::make_unique<SurrogateModel>(load_surrogate_table(c.table_path), r0_m);
+    if (c.table_paths.size() == 1)
+      return std::make_unique<SurrogateModel>(load_surrogate_table(c.table_paths[0]), r0_m);
+    std::vector<SurrogateSet::Member> members;
+    for (const auto& path : c.table_paths) members.push_back({path, load_surrogate_table(path)});
+    return std::make_unique<SurrogateSet>(std::move(members), r0_m);
   }
   if (c.name == "young-laplace") {
     if (!(c.tension_n_per_m > 0.0))

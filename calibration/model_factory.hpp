@@ -3,6 +3,7 @@
 // accepts the same model names with the same rules.
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "calibration/critical_pressure_model.hpp"
 #include "solver/scene/scene.hpp"
@@ -11,7 +12,7 @@ namespace pcrit::calib {
 
 struct ModelChoice {
   std::string name = "surrogate";  // surrogate | sph | quasi-static | young-laplace
-  std::string table_path;          // surrogate: the F table (CSV)
+  std::vector<std::string> table_paths;  // surrogate: the F table(s) (CSV); several = a SurrogateSet
   double tension_n_per_m = 0.0;    // young-laplace: cortical tension T_c (0 = not given)
   double rear_radius_m = 0.0;      // young-laplace: rear radius (0 = R0 of the scene)
 };

@@ -1,7 +1,10 @@
 # Run at every build (target pcrit_version in CMakeLists.txt): writes OUT from IN with
 #   PCRIT_GIT_VERSION  git describe --always --dirty (or "unknown" outside a git checkout)
-#   PCRIT_SOURCE_HASH  SHA-256 (first 12 hex digits) of every source file under solver/,
-#                      calibration/ and apps/, in sorted order, names included
+#   PCRIT_SOURCE_HASH  SHA-256 (first 12 hex digits) of every source file under solver/ and
+#                      apps/, in sorted order, names included. Not calibration/: it depends on
+#                      solver/ and never the other way, so it cannot change a run; what it feeds a
+#                      sweep (the first pressure) is in the cache key itself. A calibration change
+#                      then leaves a sweep of many hours resumable by main's binary.
 # The source hash is part of every cache key (kCodeVersion), so a rebuilt solver never reuses
 # results of older code — also between two uncommitted ("-dirty") states, and without
 # re-running cmake. configure_file leaves OUT untouched when nothing changed, so nothing
@@ -14,7 +17,6 @@ if(NOT PCRIT_GIT_VERSION)
 endif()
 file(GLOB_RECURSE sources RELATIVE ${SRC}
   ${SRC}/solver/*.cpp ${SRC}/solver/*.hpp ${SRC}/solver/*.in
-  ${SRC}/calibration/*.cpp ${SRC}/calibration/*.hpp
   ${SRC}/apps/*.cpp ${SRC}/apps/*.hpp)
 list(SORT sources)
 set(all "")

@@ -10,6 +10,7 @@
 #include <sys/wait.h>
 
 #include "calibration/surrogate_table.hpp"
+#include "tests/support/calibration_synthetic.hpp"
 
 namespace {
 struct CliRun {
@@ -88,6 +89,33 @@ TEST(CalibrationCli, PredictInACensoredCellGivesNoValueOnlyTheBound) {
   EXPECT_NEAR(j["dp_c_pa"].get<double>(), 4.56, 0.02);
   EXPECT_FALSE(j["censored"].get<bool>());
   EXPECT_TRUE(j["dp_c_lower_bound_pa"].is_null());
+}
+
+TEST(CalibrationCli, SeveralTablesAreOneModelThatNamesTheTableThatAnswered) {
+  // The stand-in table split at w 2.3 µm: a "d = 0.2 R0" narrow part and a "d = 0.3 R0" wide part
+  // 25 % higher, as the narrow-pore SPH table sits beside the coarse one.
+  const auto all = pcrit::calib::load_surrogate_table(src("data/surrogate/standin_synthetic.csv"));
+  pcrit::calib::write_surrogate_table(tmp("set_narrow.csv"), pcrit::calib::test::w_columns(all, 0, 4, 1.0, "0.200"));
+  pcrit::calib::write_surrogate_table(tmp("set_wide.csv"), pcrit::calib::test::w_columns(all, 4, 10, 1.25, "0.300"));
+  const std::string tables = " --table " + tmp("set_wide.csv") + " --table " + tmp("set_narrow.csv");
+  const std::string cell = " --gs-n-per-m 5e-6 --kappa-j 2e-19 --t-um 3";
+  CliRun r = run("predict" + tables + cell + " --w-um 2.0 --json " + tmp("set_n.json"));
+  ASSERT_EQ(r.rc, 0) << r.out;
+  auto j = read_json(tmp("set_n.json"));
+  ASSERT_TRUE(j["table"].is_array());
+  EXPECT_EQ(j["table"].size(), 2u);
+  EXPECT_EQ(j["table_used"], tmp("set_narrow.csv") + " (d/R0 0.2)");
+  const double narrow = j["dp_c_pa"].get<double>();
+  r = run("predict --table " + tmp("set_narrow.csv") + cell + " --w-um 2.0 --json " + tmp("set_n1.json"));
+  ASSERT_EQ(r.rc, 0) << r.out;
+  EXPECT_DOUBLE_EQ(read_json(tmp("set_n1.json"))["dp_c_pa"].get<double>(), narrow);
+  EXPECT_TRUE(read_json(tmp("set_n1.json"))["table"].is_string());  // one table: a string, as before
+  r = run("predict" + tables + cell + " --w-um 2.8 --json " + tmp("set_w.json"));
+  ASSERT_EQ(r.rc, 0) << r.out;
+  EXPECT_EQ(read_json(tmp("set_w.json"))["table_used"], tmp("set_wide.csv") + " (d/R0 0.3)");
+  r = run("predict --check-table" + tables);
+  EXPECT_EQ(r.rc, 2) << r.out;
+  EXPECT_NE(r.out.find("--check-table: needs exactly one --table"), std::string::npos) << r.out;
 }
 
 TEST(CalibrationCli, TableCensorsOnlyTheMembranesOwnGuards) {

@@ -6,6 +6,7 @@
 
 #include "calibration/critical_pressure_model.hpp"
 #include "calibration/measurements.hpp"
+#include "calibration/surrogate_table.hpp"
 
 namespace pcrit::calib::test {
 
@@ -39,5 +40,21 @@ class StrongKappaModel final : public CriticalPressureModel {
   }
   std::optional<KappaHatRange> kappa_hat_range() const override { return KappaHatRange{1e-4, 1e-1}; }
 };
+
+// The w nodes [j0, j1] of a table, F × scale, stated at resolution d/R0 = d: the parts of a
+// SurrogateSet (tables of different resolution side by side).
+inline SurrogateTable w_columns(const SurrogateTable& all, std::size_t j0, std::size_t j1, double scale,
+                                const std::string& d) {
+  SurrogateTable t;
+  t.provenance = {{"source", "test model"}, {"resolution", "d/R0 = " + d + ", bisection tol 0.100"},
+                  {"code_version", "t"}, {"date", "t"}, {"command", "t"}};
+  t.t_hat = all.t_hat;
+  t.kappa_hat = all.kappa_hat;
+  t.w_hat.assign(all.w_hat.begin() + static_cast<long>(j0), all.w_hat.begin() + static_cast<long>(j1) + 1);
+  for (std::size_t k = 0; k < t.kappa_hat.size(); ++k)
+    for (std::size_t i = 0; i < t.t_hat.size(); ++i)
+      for (std::size_t j = j0; j <= j1; ++j) t.f.push_back(scale * all.at(i, j, k));
+  return t;
+}
 
 }  // namespace pcrit::calib::test
