@@ -99,6 +99,9 @@ Command register_design(CLI::App& app) {
                                             "subject to mu_stiff + 2 sd_s <= max_dp_pa"},
                                 {"warnings", r.warnings},
                                 {"png", plotted ? *png_path : std::string()}};
+            // With several tables: the one that answers at the optimum (a seam is a step in the map).
+            const std::string used = model->source_at(e.t_m, e.w_m);
+            if (!used.empty()) j["table_used"] = used;
             j["wall_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
             write_json(*json_path, j);
             return 0;

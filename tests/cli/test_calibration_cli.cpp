@@ -113,6 +113,12 @@ TEST(CalibrationCli, SeveralTablesAreOneModelThatNamesTheTableThatAnswered) {
   r = run("predict" + tables + cell + " --w-um 2.8 --json " + tmp("set_w.json"));
   ASSERT_EQ(r.rc, 0) << r.out;
   EXPECT_EQ(read_json(tmp("set_w.json"))["table_used"], tmp("set_wide.csv") + " (d/R0 0.3)");
+  r = run("design" + tables + " --healthy-gs 5.3e-6 --stiff-gs 16e-6 --spread-cv 0.1 --max-dp-pa 60 --json " +
+          tmp("set_d.json"));
+  ASSERT_EQ(r.rc, 0) << r.out;
+  j = read_json(tmp("set_d.json"));
+  const std::string at_optimum = j["w_um"].get<double>() <= 2.3 ? "set_narrow.csv" : "set_wide.csv";
+  EXPECT_EQ(j["table_used"].get<std::string>().find(tmp(at_optimum)), 0u) << j["table_used"];
   r = run("predict --check-table" + tables);
   EXPECT_EQ(r.rc, 2) << r.out;
   EXPECT_NE(r.out.find("--check-table: needs exactly one --table"), std::string::npos) << r.out;
