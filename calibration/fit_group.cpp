@@ -45,7 +45,7 @@ GroupFit fit_group(const CriticalPressureModel& model, const std::vector<Measure
     std::string parts;
     for (const auto& [source, n] : out.points_per_table)
       parts += (parts.empty() ? "" : ", ") + source + ": " + std::to_string(n) + " point(s)";
-    out.warnings.push_back("the points are answered by different tables (" + parts +
+    out.warnings.push_back("group '" + all_data[0].group + "': its points are answered by different tables (" + parts +
                            "); the model steps where the answer changes table, by the tables' resolution bias "
                            "(docs/model.md, \"Tables of different resolution\")");
   }
