@@ -50,7 +50,20 @@ std::pair<std::size_t, std::size_t> bracket(const std::vector<double>& axis, dou
   if (std::abs(*up - v) <= rounding || i == 0) return {i, i};
   return {i - 1, i};
 }
+// What counts as inside an axis: excess below 1e-9 of its span (of its top for κ̂, which is
+// interpolated in its logarithm) is the rounding of the table's printed nodes (10 digits).
+double axis_rounding(const std::vector<double>& axis, bool log_axis) {
+  return 1e-9 * (log_axis ? axis.back() : axis.back() - axis.front());
+}
+
+bool within(const std::vector<double>& axis, double v, bool log_axis) {
+  return std::abs(std::clamp(v, axis.front(), axis.back()) - v) <= axis_rounding(axis, log_axis);
+}
 }  // namespace
+
+bool SurrogateModel::holds(double t_hat, double w_hat) const {
+  return within(table_.t_hat, t_hat, false) && within(table_.w_hat, w_hat, false);
+}
 
 std::string SurrogateModel::censored_corner(double t_hat, double w_hat, std::size_t k_lo, std::size_t k_hi) const {
   if (table_.censored.empty()) return {};
@@ -104,9 +117,7 @@ Prediction SurrogateModel::predict(const DesignPoint& p) const {
   for (int a = 0; a < 3; ++a) {
     const double lo = axes[a]->front(), hi = axes[a]->back();
     clamped[a] = std::clamp(coords[a], lo, hi);
-    // Rounding of the table's printed nodes (10 digits) is not "outside".
-    const double rounding = 1e-9 * (a == 2 ? hi : hi - lo);
-    if (std::abs(clamped[a] - coords[a]) > rounding) {
+    if (!within(*axes[a], coords[a], a == 2)) {
       // Distance relative to the axis span (κ̂ in its logarithm, as it is interpolated).
       const double rel = a == 2 ? std::abs(std::log(coords[a] / clamped[a])) / std::log(hi / lo)
                                 : std::abs(coords[a] - clamped[a]) / (hi - lo);

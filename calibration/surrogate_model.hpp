@@ -27,6 +27,8 @@ class SurrogateModel final : public CriticalPressureModel {
   std::optional<KappaHatRange> kappa_hat_range() const override;
   std::string censored_at(double t_m, double w_m) const override;
 
+  // Whether (T/R0, w/R0) lies inside the table, by the same rule predict() warns with.
+  bool holds(double t_hat, double w_hat) const;
   // F at dimensionless coordinates (no clamping: callers stay inside the table).
   double f(double t_hat, double w_hat, double kappa_hat) const;
   const SurrogateTable& table() const { return table_; }

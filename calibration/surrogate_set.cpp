@@ -23,14 +23,10 @@ double table_d_over_r0(const SurrogateTable& table) {
 }
 
 namespace {
-// Distance in (T/R0, w/R0) from a point to a table's rectangle; 0 inside (rounding of the
-// printed nodes included).
+// Distance in (T/R0, w/R0) from a point to a table's rectangle, to pick the nearest table when
+// none holds the point.
 double distance_to(const SurrogateTable& t, double t_hat, double w_hat) {
-  auto off = [](const std::vector<double>& axis, double v) {
-    const double rounding = 1e-9 * std::abs(axis.back());
-    const double d = std::max({axis.front() - v, v - axis.back(), 0.0});
-    return d > rounding ? d : 0.0;
-  };
+  auto off = [](const std::vector<double>& axis, double v) { return std::max({axis.front() - v, v - axis.back(), 0.0}); };
   return std::hypot(off(t.t_hat, t_hat), off(t.w_hat, w_hat));
 }
 
@@ -71,8 +67,8 @@ std::size_t SurrogateSet::member_at(double t_m, double w_m) const {
   std::size_t best = 0;
   double best_d = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < models_.size(); ++i) {
+    if (models_[i]->holds(t_hat, w_hat)) return i;  // the finest table that holds the point
     const double dist = distance_to(models_[i]->table(), t_hat, w_hat);
-    if (dist == 0.0) return i;  // the finest table that holds the point
     if (dist < best_d) best_d = dist, best = i;
   }
   return best;
