@@ -29,8 +29,22 @@ std::string label(const json& scene) {
 // same growth): a point that converged with fewer retries had every run decided within the
 // shorter watch, and a run's trajectory does not depend on the watch (CellRun), so more retries
 // would have given the same runs and the same ΔP_c. The retries are reported, not compared.
+//
+// The membrane sub-step's safety factor is the integrator's accuracy, not the model: a point
+// whose runs trip a guard at the default (0.5 · 2/ω_max) may be rerun with a finer sub-step
+// (docs/model.md, "Two ways to a table"). It is compared apart (sub_step_safety()): finer
+// than most points is named, coarser is refused.
+const json::json_pointer kSubstepSafety("/run/run/substep_safety");
+
+double sub_step_safety(const json& evaluation) {
+  return evaluation.contains(kSubstepSafety) && evaluation.at(kSubstepSafety).is_number()
+             ? evaluation.at(kSubstepSafety).get<double>()
+             : 0.0;  // runs without a sub-stepped membrane
+}
+
 json configuration(json evaluation, json bisection) {
   for (const char* a : kAxes) evaluation["scene"].erase(a);
+  if (evaluation.contains(kSubstepSafety)) evaluation.at(kSubstepSafety.parent_pointer()).erase("substep_safety");
   for (const char* k : {"evaluation_key", "initial_dp_pa", "expand_factor", "undecided_retries"}) bisection.erase(k);
   evaluation["bisection"] = std::move(bisection);
   return evaluation;
@@ -53,9 +67,25 @@ struct Point {
   json scene;
   std::vector<const StoredCriticalRow*> converged;
   int used_retries = -1;  // undecided retries of the latest converged row (the one used)
+  double used_safety = 0.0;  // membrane sub-step safety of the latest converged row
   std::vector<const StoredCriticalRow*> failures;
   int failure_retries = -1;  // undecided retries of the latest failed row
+  double failure_safety = 0.0;
 };
+
+// The value most of `by_value`'s keys map to (the table's own), ties to the first.
+template <class K>
+const K& most_common(const std::map<K, std::vector<std::string>>& by_value) {
+  return std::max_element(by_value.begin(), by_value.end(),
+                          [](const auto& a, const auto& b) { return a.second.size() < b.second.size(); })
+      ->first;
+}
+
+std::string joined(const std::vector<std::string>& labels) {
+  std::string out;
+  for (const auto& l : labels) out += (out.empty() ? "" : ", ") + l;
+  return out;
+}
 }  // namespace
 
 TableFromStore table_from_store(const std::vector<StoredCriticalRow>& rows, const std::string& command,
@@ -95,9 +125,11 @@ TableFromStore table_from_store(const std::vector<StoredCriticalRow>& rows, cons
     if (r.result.converged) {
       pt.converged.push_back(&r);
       pt.used_retries = bisection.value("undecided_retries", -1);
+      pt.used_safety = sub_step_safety(evaluation);
     } else {
       pt.failures.push_back(&r);
       pt.failure_retries = bisection.value("undecided_retries", -1);
+      pt.failure_safety = sub_step_safety(evaluation);
     }
   }
 
@@ -107,6 +139,7 @@ TableFromStore table_from_store(const std::vector<StoredCriticalRow>& rows, cons
                                   s["gs-n-per-m"].get<double>(), s["kappa-j"].get<double>(), dp_pa, censored};
   };
   std::map<int, std::vector<std::string>> by_retries;  // undecided retries of the rows used → their points
+  std::map<double, std::vector<std::string>> by_safety;  // their membrane sub-step safety → their points
   std::vector<CriticalPressureSample> samples;
   std::string missing;
   int n_missing = 0;
@@ -124,6 +157,7 @@ TableFromStore table_from_store(const std::vector<StoredCriticalRow>& rows, cons
                       blocked_pa, guard.c_str(), pt.failures.size());
         out.notes.push_back(label(pt.scene) + note);
         by_retries[pt.failure_retries].push_back(label(pt.scene));
+        by_safety[pt.failure_safety].push_back(label(pt.scene));
         samples.push_back(sample(pt.scene, blocked_pa, true));
         ++out.censored;
         continue;
@@ -146,6 +180,7 @@ TableFromStore table_from_store(const std::vector<StoredCriticalRow>& rows, cons
                           " Pa), the latest used");
     }
     by_retries[pt.used_retries].push_back(label(pt.scene));
+    by_safety[pt.used_safety].push_back(label(pt.scene));
     samples.push_back(sample(pt.scene, use.result.dp_c_pa, false));
   }
   if (n_missing > 0)
@@ -156,26 +191,31 @@ TableFromStore table_from_store(const std::vector<StoredCriticalRow>& rows, cons
                                                      "the physical outcome, --censor GUARD):" +
                              missing);
   out.points = static_cast<int>(samples.size());
+  const double table_safety = most_common(by_safety);
+  for (const auto& [safety, labels] : by_safety) {
+    if (safety == table_safety) continue;
+    char v[120];
+    std::snprintf(v, sizeof v, "membrane sub-step safety %g at ", safety);
+    char common[60];
+    std::snprintf(common, sizeof common, " (most points: %g)", table_safety);
+    if (safety > table_safety)
+      throw InputError("--db: the points are not of one configuration: " + std::string(v) + joined(labels) + common +
+                       "; a point may be rerun with a finer membrane sub-step than the table's, not a coarser one");
+    out.notes.push_back(v + joined(labels) + common);
+  }
 
   const double r0_m = config0["scene"]["r0-um"].get<double>() * 1e-6;
   std::map<std::string, std::string> provenance = sweep_table_provenance(
       config0.value(json::json_pointer("/run/model"), std::string()) == "sph-membrane",
       config0["scene"]["d-over-r0"].get<double>(), config0["bisection"]["rel_tol"].get<double>(), r0_m,
       config0.value("code_version", "unknown"), command);
-  if (by_retries.size() > 1) {
-    // Name the points of every count but the most common one. The table stands for the largest
-    // count (configuration() says why); the common one is what a reader checks the others against.
-    const auto common = std::max_element(by_retries.begin(), by_retries.end(), [](const auto& a, const auto& b) {
-      return a.second.size() < b.second.size();
-    });
-    for (const auto& [retries, labels] : by_retries) {
-      if (retries == common->first) continue;
-      std::string named;
-      for (const auto& l : labels) named += (named.empty() ? "" : ", ") + l;
-      out.notes.push_back("undecided retries " + std::to_string(retries) + " at " + named + " (most points: " +
-                          std::to_string(common->first) + ")");
-    }
-  }
+  // Name the points of every count but the most common one. The table stands for the largest
+  // count (configuration() says why); the common one is what a reader checks the others against.
+  const int common_retries = most_common(by_retries);
+  for (const auto& [retries, labels] : by_retries)
+    if (retries != common_retries)
+      out.notes.push_back("undecided retries " + std::to_string(retries) + " at " + joined(labels) + " (most points: " +
+                          std::to_string(common_retries) + ")");
   std::string notes;
   for (const auto& n : out.notes) notes += (notes.empty() ? "" : "; ") + n;
   if (!notes.empty()) provenance["notes"] = notes;

@@ -88,6 +88,46 @@ TEST(TableFromStore, MoreUndecidedRetriesAtOnePointAreNamedNotRefused) {
   }
 }
 
+// The row with the sub-stepped membrane's options as a coupled run stores them.
+StoredCriticalRow with_substep_safety(StoredCriticalRow r, double safety) {
+  json evaluation = json::parse(r.evaluation_json);
+  evaluation["run"]["run"] = {{"substep_safety", safety}, {"substep_refresh_steps", 500}, {"t_max_s", 0.5}};
+  r.evaluation_json = evaluation.dump();
+  return r;
+}
+
+// A point whose runs tripped `mach` at the default sub-step and converged with a finer one belongs
+// to the table and is named; a coarser sub-step than the table's is refused, and so is any other
+// run option that differs.
+TEST(TableFromStore, AFinerMembraneSubStepAtOnePointIsNamedACoarserOneRefused) {
+  std::vector<StoredCriticalRow> rows = grid();
+  for (auto& r : rows) r = with_substep_safety(r, 0.5);
+  rows.insert(rows.begin(), with_substep_safety(row(4.0, 2.4, 1e-19, 0.0, false), 0.5));
+  rows[3] = with_substep_safety(row(4.0, 2.4, 1e-19, 7.0, true, 0.3, 7.3), 0.25);
+  const TableFromStore t = table_from_store(rows, "c");
+  EXPECT_EQ(t.points, 8);
+  EXPECT_NEAR(t.table.at(1, 0, 0), 7.0 / (5e-6 / 3.9e-6), 1e-9);
+  ASSERT_EQ(t.notes.size(), 2u);
+  EXPECT_EQ(t.notes[0], "T 4 µm, w 2.4 µm, G_s 5e-06 N/m, κ 1e-19 J: converged on a rerun after guard 'mach'");
+  EXPECT_EQ(t.notes[1], "membrane sub-step safety 0.25 at T 4 µm, w 2.4 µm, G_s 5e-06 N/m, κ 1e-19 J (most points: 0.5)");
+
+  rows[3] = with_substep_safety(row(4.0, 2.4, 1e-19, 7.0, true, 0.3, 7.3), 0.75);
+  try {
+    table_from_store(rows, "c");
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("membrane sub-step safety 0.75 at T 4 µm, w 2.4 µm"), std::string::npos)
+        << e.what();
+    EXPECT_NE(std::string(e.what()).find("not a coarser one"), std::string::npos) << e.what();
+  }
+
+  rows[3] = with_substep_safety(row(4.0, 2.4, 1e-19, 7.0, true, 0.3, 7.3), 0.25);
+  json other = json::parse(rows[3].evaluation_json);
+  other["run"]["run"]["substep_refresh_steps"] = 100;  // only the safety factor is exempt
+  rows[3].evaluation_json = other.dump();
+  EXPECT_THROW(table_from_store(rows, "c"), InputError);
+}
+
 TEST(TableFromStore, APointWithoutAConvergedResultIsANumericalFailure) {
   std::vector<StoredCriticalRow> rows = grid();
   rows[6] = row(4.0, 2.4, 4e-19, 0.0, false);
