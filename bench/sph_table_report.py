@@ -22,6 +22,9 @@ for ckey, inp, dpc, lo, hi, st, n, wall, c in db.execute("select key, inputs_jso
         runs += (" " if runs else "") + "(then the guard)"
     else:
         short = st
+    safety = keys[ek].get("run", {}).get("run", {}).get("substep_safety", 0.5)
+    if safety != 0.5:  # a point rerun with a finer membrane sub-step than the default (session 21)
+        short += f" (sub-step safety {safety:g})"
     rows.append((t, w, kap, dpc, lo, hi, short, n, wall, j["initial_dp_pa"], runs))
 # in-progress points: evaluation keys with no critical row
 done = {json.loads(inp)["evaluation_key"] for (inp,) in db.execute("select inputs_json from critical")}
@@ -29,7 +32,7 @@ print("| T [µm] | w [µm] | κ [J] | ΔP_c [Pa] | bracket [Pa] | status | runs 
 print("|---|---|---|---|---|---|---|---|---|---|")
 for r in sorted(rows, key=lambda r: (r[2], r[0], r[1])):
     t, w, kap, dpc, lo, hi, st, n, wall, g, runs = r
-    dps = "%.2f" % dpc if st == "converged" else "—"
+    dps = "%.2f" % dpc if st.startswith("converged") else "—"
     his = "%.2f" % hi if hi > 0 else "—"  # no run passed yet
     print(f"| {t} | {w} | {kap:.1e} | {dps} | [{lo:.2f}, {his}] | {st} | {n} | {wall:.0f} | {g:.2f} | {runs} |")
 for ek, e in evs.items():
@@ -42,7 +45,7 @@ for ek, e in evs.items():
 # axis. With only the ends the surrogate is linear in ln F there (equal spacing in T and w, in ln κ̂),
 # so its prediction is their geometric mean. `pcrit predict --check-table` gives the same once the
 # table is complete; this is the partial table's preliminary figure.
-conv = {(r[0], r[1], r[2]): r[3] for r in rows if r[6] == "converged"}
+conv = {(r[0], r[1], r[2]): r[3] for r in rows if r[6].startswith("converged")}
 axes = [sorted({k[a] for k in conv}) for a in range(3)]
 held = []
 for a, name in enumerate(("T", "w", "kappa")):
