@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace pcrit::sph {
 
@@ -359,6 +360,15 @@ double FluidSolver::max_accel_m_per_s2() const {
   return std::sqrt(a2);
 }
 
+double FluidSolver::min_density_kg_per_m3() const {
+  double r = std::numeric_limits<double>::infinity();
+  const std::size_t n = p_.size();
+#pragma omp parallel for schedule(static) reduction(min : r)
+  for (std::size_t i = 0; i < n; ++i)
+    if (p_.phase[i] != Phase::Wall) r = std::min(r, p_.rho_kg_per_m3[i]);
+  return r;
+}
+
 double FluidSolver::max_viscosity_pa_s() const {
   double m = 0;
   for (std::size_t i = 0; i < p_.size(); ++i)
@@ -370,7 +380,11 @@ TimeStepLimits FluidSolver::time_step_limits() const {
   const double h = s_.h_m;
   TimeStepLimits l;
   l.acoustic_s = 0.25 * h / (s_.sound_speed_m_per_s + max_speed_m_per_s());
-  l.viscous_s = 0.125 * h * h * s_.rho0_kg_per_m3 / max_viscosity_pa_s();
+  // Morris et al. (1997): dt ≤ 0.125 h²/ν. The viscous rate of particle i goes as μ/ρ_i, so ν is
+  // taken at the lowest density, never above ρ0. A membrane particle at a fold fell to 0.44 ρ0;
+  // with ρ0 here it then shook at 50 mm/s in place until the Mach guard, and with the lowest
+  // density the same run blocks cleanly (docs/results.md, session 22).
+  l.viscous_s = 0.125 * h * h * std::min(s_.rho0_kg_per_m3, min_density_kg_per_m3()) / max_viscosity_pa_s();
   const double a = std::max(max_accel_m_per_s2(), (body_factor_ * s_.body_accel_m_per_s2).norm());
   l.force_s = a > 0 ? 0.25 * std::sqrt(h / a) : std::numeric_limits<double>::infinity();
   return l;

@@ -116,6 +116,7 @@ class FluidSolver {
   double max_speed_m_per_s() const;
   double max_accel_m_per_s2() const;
   double max_viscosity_pa_s() const;
+  double min_density_kg_per_m3() const;  // over non-wall particles
   // Σ m v over non-wall particles [kg m/s].
   Vec3 momentum() const;
   // Pair interactions per step: pairs within 2h seen by the rates and wall loops.

@@ -3,6 +3,7 @@
 // the same thread count agree bit for bit; the time-step limits are the stated ones.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <random>
 
@@ -101,12 +102,53 @@ TEST(SphSolver, TimeStepLimitsAreTheStatedOnes) {
   s.compute_rates();
   const TimeStepLimits l = s.time_step_limits();
   const double h = s.settings().h_m;
-  EXPECT_DOUBLE_EQ(l.viscous_s, 0.125 * h * h * 1000 / 6e-3);  // μ_max: the cytoplasm
+  const auto& rho = s.particles().rho_kg_per_m3;  // 1000 ± 1 %
+  const double rho_min = *std::min_element(rho.begin(), rho.end());
+  ASSERT_LT(rho_min, 1000.0);
+  EXPECT_DOUBLE_EQ(l.viscous_s, 0.125 * h * h * rho_min / 6e-3);  // μ_max: the cytoplasm
   EXPECT_DOUBLE_EQ(l.acoustic_s, 0.25 * h / (1.0 + s.max_speed_m_per_s()));
   EXPECT_DOUBLE_EQ(l.force_s, 0.25 * std::sqrt(h / s.max_accel_m_per_s2()));
   EXPECT_EQ(l.limiting(), "viscous");
   s.set_sound_speed(100.0);
   EXPECT_EQ(s.time_step_limits().limiting(), "acoustic");
+}
+
+// The viscous limit follows the lowest density, because a particle's viscous rate goes as
+// 1/ρ_i (shown on the solver's own rates), and never exceeds the one at ρ0.
+TEST(SphSolver, ViscousLimitFollowsTheLowestDensity) {
+  FluidSolver s = periodic_box(5);
+  auto& p = s.particles();
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    p.vx[k] = p.vy[k] = p.vz[k] = 0.0;
+    p.rho_kg_per_m3[k] = 1000.0;
+  }
+  s.update_neighbours();  // (re-sorts: look the particle up after it)
+  const std::uint32_t i = p.index_of_id[123];
+  // Viscous part of a_i: the change of a_i when v_i alone goes from 0 to u (pressure and
+  // the density-diffusion terms do not depend on v).
+  auto viscous_accel = [&](double rho_i) -> Vec3 {  // a Vec3, not an Eigen expression of locals
+    p.rho_kg_per_m3[i] = rho_i;
+    s.equation_of_state();
+    p.vx[i] = 0.0;
+    s.extrapolate_walls();
+    s.compute_rates();
+    const Vec3 a0(p.ax[i], p.ay[i], p.az[i]);
+    p.vx[i] = 1e-3;
+    s.extrapolate_walls();  // (sets the velocities the viscous term sees)
+    s.compute_rates();
+    p.vx[i] = 0.0;
+    return Vec3(p.ax[i], p.ay[i], p.az[i]) - a0;
+  };
+  const Vec3 a_full = viscous_accel(1000.0);
+  const Vec3 a_thin = viscous_accel(440.0);
+  ASSERT_GT(a_full.norm(), 0.0);
+  EXPECT_LT(a_full.x(), 0.0);  // a drag
+  EXPECT_NEAR(a_thin.norm() / a_full.norm(), 1000.0 / 440.0, 1e-9);
+  const double h = s.settings().h_m;
+  const double at_rho0 = 0.125 * h * h * 1000 / 6e-3;
+  EXPECT_DOUBLE_EQ(s.time_step_limits().viscous_s, 0.44 * at_rho0);
+  p.rho_kg_per_m3[i] = 1100.0;  // all at or above ρ0: the ρ0 bound
+  EXPECT_DOUBLE_EQ(s.time_step_limits().viscous_s, at_rho0);
 }
 
 TEST(SphSolver, SoundSpeedFollowsMorrisCriteria) {
