@@ -25,6 +25,8 @@ for ckey, inp, dpc, lo, hi, st, n, wall, c in db.execute("select key, inputs_jso
     safety = keys[ek].get("run", {}).get("run", {}).get("substep_safety", 0.5)
     if safety != 0.5:  # a point rerun with a finer membrane sub-step than the default (session 21)
         short += f" (sub-step safety {safety:g})"
+    if j.get("expand_factor", 1.2) != 1.2:  # a rerun with a narrower bracket growth (sessions 20-21)
+        short += f" (expand {j['expand_factor']:g})"
     rows.append((t, w, kap, dpc, lo, hi, short, n, wall, j["initial_dp_pa"], runs))
 # in-progress points: evaluation keys with no critical row
 done = {json.loads(inp)["evaluation_key"] for (inp,) in db.execute("select inputs_json from critical")}
