@@ -1,6 +1,7 @@
 // The calibration subcommands end to end: exit codes, messages, JSON keys scripts rely on.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <fstream>
@@ -271,25 +272,55 @@ TEST(CalibrationCli, CheckTableReportsHoldoutErrors) {
   EXPECT_EQ(run("predict --check-table").rc, 2);
 }
 
-// The shipped SPH table is exactly what its database says: `pcrit table` on a copy of
-// data/sweeps/sph_d03.sqlite writes the same 27 nodes (the copy keeps the repository's file untouched).
-TEST(CalibrationCli, ShippedSphTableIsTheOneItsDatabaseWrites) {
-  const std::string db = tmp("sph_d03_copy.sqlite");
+// Each shipped SPH table is exactly what its database says: `pcrit table` on a copy of its
+// data/sweeps/ database (the copy keeps the repository's file untouched) writes the same nodes, the
+// same censored ones included, and the table names the runs' code version.
+struct ShippedSphTable {
+  const char* name;           // the test's label
+  const char* db;             // data/sweeps/…
+  const char* csv;            // data/surrogate/…
+  const char* table_options;  // what the table's own command adds (its `command:` line)
+  std::size_t nodes, censored;
+  const char* code_version;
+};
+
+void PrintTo(const ShippedSphTable& c, std::ostream* os) { *os << c.csv; }
+
+class ShippedSphTableTest : public testing::TestWithParam<ShippedSphTable> {};
+
+TEST_P(ShippedSphTableTest, IsTheOneItsDatabaseWrites) {
+  const ShippedSphTable& c = GetParam();
+  const std::string db = tmp(std::string(c.name) + "_copy.sqlite");
   {
-    std::ifstream in(src("data/sweeps/sph_d03.sqlite"), std::ios::binary);
+    std::ifstream in(src(c.db), std::ios::binary);
     ASSERT_TRUE(in.good());
     std::ofstream(db, std::ios::binary) << in.rdbuf();
   }
-  const CliRun r = run("table --db " + db + " --out " + tmp("sph_d03_rebuilt.csv"));
+  const std::string out = tmp(std::string(c.name) + "_rebuilt.csv");
+  const CliRun r = run("table --db " + db + " --out " + out + " " + c.table_options);
   ASSERT_EQ(r.rc, 0) << r.out;
-  const auto shipped = pcrit::calib::load_surrogate_table(src("data/surrogate/sph_d03.csv"));
-  const auto rebuilt = pcrit::calib::load_surrogate_table(tmp("sph_d03_rebuilt.csv"));
-  ASSERT_EQ(shipped.f.size(), 27u);
+  const auto shipped = pcrit::calib::load_surrogate_table(src(c.csv));
+  const auto rebuilt = pcrit::calib::load_surrogate_table(out);
+  ASSERT_EQ(shipped.f.size(), c.nodes);
   ASSERT_EQ(rebuilt.f.size(), shipped.f.size());
   for (std::size_t n = 0; n < shipped.f.size(); ++n) EXPECT_NEAR(rebuilt.f[n], shipped.f[n], 1e-8 * shipped.f[n]) << n;
   EXPECT_EQ(rebuilt.t_hat, shipped.t_hat);
   EXPECT_EQ(rebuilt.w_hat, shipped.w_hat);
   EXPECT_EQ(rebuilt.kappa_hat, shipped.kappa_hat);
-  EXPECT_EQ(shipped.provenance.at("code_version"), "src:dd283867e501");
+  EXPECT_EQ(rebuilt.censored, shipped.censored);
+  EXPECT_EQ(static_cast<std::size_t>(std::count(shipped.censored.begin(), shipped.censored.end(), 1)), c.censored);
+  EXPECT_EQ(shipped.provenance.at("code_version"), c.code_version);
   EXPECT_EQ(shipped.provenance.at("resolution"), rebuilt.provenance.at("resolution"));
 }
+
+INSTANTIATE_TEST_SUITE_P(
+    CalibrationCli, ShippedSphTableTest,
+    testing::Values(
+        // d = 0.3 R0, T 2.6–4.0 × w 2.4–3.2 µm × 3 κ (docs/results.md, session 16)
+        ShippedSphTable{"sph_d03", "data/sweeps/sph_d03.sqlite", "data/surrogate/sph_d03.csv", "", 27, 0,
+                        "src:dd283867e501"},
+        // d = 0.2 R0, the narrow-pore column w 1.7–2.0 µm; its T 2.6, w 1.7 µm corner tears the membrane
+        // (docs/results.md, session 23)
+        ShippedSphTable{"sph_d02_narrow", "data/sweeps/sph_d02_narrow.sqlite", "data/surrogate/sph_d02_narrow.csv",
+                        "--censor membrane_stretch", 18, 3, "src:9484c4d91f78"}),
+    [](const testing::TestParamInfo<ShippedSphTable>& i) { return std::string(i.param.name); });
