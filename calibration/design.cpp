@@ -129,6 +129,20 @@ DesignResult optimise_design(const CriticalPressureModel& model, const DesignOpt
   // Keep the local result unless it lost feasibility or separation.
   r.optimum = (el.feasible() && (!eg.feasible() || el.separation >= eg.separation)) ? el : eg;
   r.found_feasible = r.optimum.feasible();
+  // The corners above can all lie inside while the optimum does not: a gap between the tables of a
+  // SurrogateSet (w 2.0–2.4 µm for the shipped SPH tables), where the answer is the nearest table's
+  // edge, clamped. A flat clamped plateau can then be what the optimiser climbs onto.
+  for (double g : {o.healthy_gs_n_per_m, o.stiff_gs_n_per_m}) {
+    const Prediction p = model.predict({r.optimum.t_m, r.optimum.w_m, g, o.kappa_j});
+    if (p.outside_distance > 0.0) {
+      char buf[200];
+      std::snprintf(buf, sizeof buf,
+                    "the optimum T = %.3g µm, w = %.3g µm lies outside the model's domain (G_s = %.3g N/m), so its "
+                    "ΔP_c there is clamped, not computed; narrow the box to where the model answers: ",
+                    r.optimum.t_m * 1e6, r.optimum.w_m * 1e6, g);
+      r.warnings.push_back(buf + p.note);
+    }
+  }
   r.evaluations = ctx.evaluations;
   for (int i = 0; i < o.map_n; ++i)
     for (int j = 0; j < o.map_n; ++j) {

@@ -53,7 +53,8 @@ struct DesignResult {
   bool found_feasible = false;
   int evaluations = 0;
   std::vector<DesignEvaluation> map;  // map_n × map_n grid, T outer, w inner
-  // Corners of the box (and moduli ± CV) outside the model's domain: there the model clamps.
+  // Corners of the box (and moduli ± CV) outside the model's domain, and the optimum if it is:
+  // there the model clamps.
   std::vector<std::string> warnings;
 };
 

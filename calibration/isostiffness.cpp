@@ -86,7 +86,8 @@ bool plot_isostiffness(const std::string& png_path, const std::string& csv_path,
   const std::size_t n = c.gs_n_per_m.size();
   const bool with_censored = c.any_censored();
   for (std::size_t k = 0; k < n; ++k) {
-    const std::string y = "column(" + std::to_string(k + 2) + ")";
+    // Parenthesised: gnuplot takes a bare column() in `using` only inside an expression.
+    const std::string y = "(column(" + std::to_string(k + 2) + "))";
     const std::string flag = "column(" + std::to_string(n + k + 2) + ")";
     s << (k ? ", " : "") << "'" << csv_path << "' using 1:" << (with_censored ? "(" + flag + " > 0 ? 1/0 : " + y + ")" : y)
       << " with lines lw 2 lc " << k + 1 << " title 'G_s = " << c.gs_n_per_m[k] * 1e6 << " µN/m'";

@@ -239,8 +239,10 @@ TEST(CalibrationCli, DesignWritesTheKeysScriptsRelyOn) {
 
 TEST(CalibrationCli, IsostiffnessWritesCurves) {
   const CliRun r = run("isostiffness" + table() + " --t-um 3 --gs-list 5.3e-6 21e-6 --n-w 5 --csv " + tmp("iso.csv") +
-                    " --json " + tmp("iso.json"));
+                    " --json " + tmp("iso.json") + " --png " + tmp("iso.png"));
   ASSERT_EQ(r.rc, 0) << r.out;
+  EXPECT_EQ(r.out.find("gnuplot failed"), std::string::npos) << r.out;
+  EXPECT_GT(std::ifstream(tmp("iso.png"), std::ios::binary | std::ios::ate).tellg(), 0);  // a plot, not an empty file
   const auto j = read_json(tmp("iso.json"));
   ASSERT_EQ(j["curves"].size(), 2u);
   const auto soft = j["curves"][0]["dp_c_pa"], stiff = j["curves"][1]["dp_c_pa"];

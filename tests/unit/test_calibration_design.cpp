@@ -21,6 +21,23 @@ class BumpModel final : public CriticalPressureModel {
     return {p.gs_n_per_m / 3.9e-6 * (0.5 + 2.0 * std::exp(-(dt * dt + dw * dw))), 0.0, ""};
   }
 };
+// The bump above, but outside the model's domain (clamped, as a SurrogateSet answers in the gap
+// between its tables) for 2.0 < w < 2.2 µm, which holds the bump's peak.
+class BumpInAGapModel final : public CriticalPressureModel {
+ public:
+  std::string name() const override { return "bump-in-a-gap"; }
+  Prediction predict(const DesignPoint& p) const override {
+    Prediction r = bump_.predict(p);
+    if (p.w_m > 2.0e-6 && p.w_m < 2.2e-6) {
+      r.outside_distance = 0.1;
+      r.note = "in the gap";
+    }
+    return r;
+  }
+
+ private:
+  BumpModel bump_;
+};
 // ΔP_c = G_s c / (T w), c = 10 µm: S rises as T w shrinks, so the pressure limit binds.
 class HyperbolicModel final : public CriticalPressureModel {
  public:
@@ -92,4 +109,15 @@ TEST(Design, WarnsWhereTheBoxLeavesTheTable) {
   const auto r = optimise_design(model, o);
   ASSERT_FALSE(r.warnings.empty());
   EXPECT_NE(r.warnings[0].find("T/R0"), std::string::npos) << r.warnings[0];
+}
+
+TEST(Design, WarnsWhenTheOptimumIsWhereTheModelClamps) {
+  DesignOptions o;
+  o.map_n = 3;
+  EXPECT_TRUE(optimise_design(BumpModel(), o).warnings.empty());
+  const auto r = optimise_design(BumpInAGapModel(), o);  // every corner of the box is inside
+  ASSERT_NEAR(r.optimum.w_m, 2.1e-6, 0.1e-6);
+  ASSERT_EQ(r.warnings.size(), 2u);  // one per population
+  EXPECT_NE(r.warnings[0].find("the optimum"), std::string::npos) << r.warnings[0];
+  EXPECT_NE(r.warnings[0].find("in the gap"), std::string::npos) << r.warnings[0];
 }
