@@ -31,7 +31,7 @@ N=25
         printf "%s %.3f %.3f %s\n", p[1], t, w, p[2] " " z } } }' |
   while read -r group t w gs z; do
     # shellcheck disable=SC2086  # a word list of options
-    dp=$("$PCRIT" predict --model surrogate $table_args --t-um "$t" --w-um "$w" --gs-n-per-m "$gs" --kappa-j 2e-19 2>/dev/null |
+    dp=$("$PCRIT" predict --model surrogate $table_args --t-um "$t" --w-um "$w" --gs-n-per-m "$gs" --kappa-j 2e-19 |
          awk '$1 == "dp_c_pa" && $2 ~ /^[0-9.eE+-]+$/ {print $2}')
     if [ -z "$dp" ]; then echo "left out: $group T $t w $w µm (the model gives only a lower bound there)" >&2; continue; fi
     awk -v t="$t" -v w="$w" -v dp="$dp" -v z="$z" -v g="$group" -v src="$SOURCE" \
