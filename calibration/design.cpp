@@ -132,16 +132,24 @@ DesignResult optimise_design(const CriticalPressureModel& model, const DesignOpt
   // The corners above can all lie inside while the optimum does not: a gap between the tables of a
   // SurrogateSet (w 2.0–2.4 µm for the shipped SPH tables), where the answer is the nearest table's
   // edge, clamped. A flat clamped plateau can then be what the optimiser climbs onto.
+  // One warning for the optimum, naming each population the model clamps there.
+  std::string outside_gs, outside_notes;
   for (double g : {o.healthy_gs_n_per_m, o.stiff_gs_n_per_m}) {
     const Prediction p = model.predict({r.optimum.t_m, r.optimum.w_m, g, o.kappa_j});
     if (p.outside_distance > 0.0) {
-      char buf[200];
-      std::snprintf(buf, sizeof buf,
-                    "the optimum T = %.3g µm, w = %.3g µm lies outside the model's domain (G_s = %.3g N/m), so its "
-                    "ΔP_c there is clamped, not computed; narrow the box to where the model answers: ",
-                    r.optimum.t_m * 1e6, r.optimum.w_m * 1e6, g);
-      r.warnings.push_back(buf + p.note);
+      char buf[32];
+      std::snprintf(buf, sizeof buf, "%s%.3g", outside_gs.empty() ? "" : ", ", g);
+      outside_gs += buf;
+      if (outside_notes.find(p.note) == std::string::npos) outside_notes += (outside_notes.empty() ? "" : "; ") + p.note;
     }
+  }
+  if (!outside_gs.empty()) {
+    char buf[200];
+    std::snprintf(buf, sizeof buf,
+                  "the optimum T = %.3g µm, w = %.3g µm lies outside the model's domain (G_s = %s N/m), so its "
+                  "ΔP_c there is clamped, not computed; narrow the box to where the model answers: ",
+                  r.optimum.t_m * 1e6, r.optimum.w_m * 1e6, outside_gs.c_str());
+    r.warnings.push_back(buf + outside_notes);
   }
   r.evaluations = ctx.evaluations;
   for (int i = 0; i < o.map_n; ++i)

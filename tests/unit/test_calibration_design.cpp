@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "calibration/design.hpp"
 #include "calibration/standin_model.hpp"
@@ -117,7 +118,12 @@ TEST(Design, WarnsWhenTheOptimumIsWhereTheModelClamps) {
   EXPECT_TRUE(optimise_design(BumpModel(), o).warnings.empty());
   const auto r = optimise_design(BumpInAGapModel(), o);  // every corner of the box is inside
   ASSERT_NEAR(r.optimum.w_m, 2.1e-6, 0.1e-6);
-  ASSERT_EQ(r.warnings.size(), 2u);  // one per population
-  EXPECT_NE(r.warnings[0].find("the optimum"), std::string::npos) << r.warnings[0];
-  EXPECT_NE(r.warnings[0].find("in the gap"), std::string::npos) << r.warnings[0];
+  ASSERT_EQ(r.warnings.size(), 1u);  // one for the optimum, naming both populations
+  const std::string& w = r.warnings[0];
+  EXPECT_NE(w.find("the optimum"), std::string::npos) << w;
+  EXPECT_NE(w.find("in the gap"), std::string::npos) << w;
+  EXPECT_EQ(w.find("in the gap"), w.rfind("in the gap")) << w;  // the shared note once
+  char gs[64];
+  std::snprintf(gs, sizeof gs, "G_s = %.3g, %.3g N/m", o.healthy_gs_n_per_m, o.stiff_gs_n_per_m);
+  EXPECT_NE(w.find(gs), std::string::npos) << w;
 }
