@@ -35,6 +35,12 @@ void add_run_options(CLI::App* sub, RunOptions& r) {
   sub->add_option("--substep-safety", r.substep_safety, "membrane sub-step as a fraction of the Verlet limit 2/ω [1]")
       ->check(CLI::Range(0.01, 0.95))->capture_default_str()->group(g);
   add_wall_range_options(sub, r.coupling.wall, g, 3.0);
+  sub->add_option_function<double>(
+         "--cell-offset-y-um", [&r](double v) { r.coupling.cell_offset_y_m = v * 1e-6; },
+         "lateral offset of the cell's start from the chamber's midline [µm] (0: centred, the paper's; "
+         "|offset| is bounded by the chamber's half-width less the cell's radius and one spacing)")
+      ->default_str(short_number(r.coupling.cell_offset_y_m * 1e6))
+      ->group(g);
   sub->add_option("--membrane-wall-contact", r.coupling.membrane_wall_contact,
                   "sph: membrane particles also feel the wall particles' SPH forces (stay ≈ d/2 off the wall); "
                   "repulsion: only the membrane–wall repulsion holds them off")

@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
+#include "solver/common/errors.hpp"
 #include "solver/common/point_triangle.hpp"
 #include "solver/coupling/crossing_counter.hpp"
 #include "solver/geometry/seeding.hpp"
@@ -44,14 +46,22 @@ std::unique_ptr<CellInFunnel> build_cell_in_funnel(const Scene& scene, const Cou
   // own energy: with the paper's flat bending reference the Evans–Fung mesh is not one (the
   // rim grows by 3 %, docs/model.md, Membrane), and relaxing inside the fluid would be the
   // first part of every run.
-  const Vec3 centre(funnel.chamber_centre_x_m(), 0.0, 0.0);
+  const Vec3 centre(funnel.chamber_centre_x_m(), o.cell_offset_y_m, 0.0);
   sys->x_m = relaxed_shape_m(sys->membrane);
   for (auto& p : sys->x_m) p += centre;
   double z_lo = 0, z_hi = 0, r_max = 0;
   for (const auto& q : sys->x_m) {
     z_lo = std::min(z_lo, q.z());
     z_hi = std::max(z_hi, q.z());
-    r_max = std::max(r_max, std::hypot(q.x() - centre.x(), q.y()));
+    r_max = std::max(r_max, std::hypot(q.x() - centre.x(), q.y() - centre.y()));
+  }
+  // The offset cell must start clear of the side walls by one spacing (no wall force at t = 0).
+  const double max_offset = 0.5 * funnel.chamber_width_m() - r_max - d;
+  if (!(std::abs(o.cell_offset_y_m) <= max_offset)) {
+    char buf[200];
+    std::snprintf(buf, sizeof buf, "cell_offset_y_um = %g is out of range: |offset| <= %.3g µm (chamber half-width "
+                  "minus the cell's radius and one spacing)", o.cell_offset_y_m * 1e6, std::max(0.0, max_offset) * 1e6);
+    throw InputError(buf);
   }
   sys->v_m.assign(sys->x_m.size(), Vec3::Zero());
 

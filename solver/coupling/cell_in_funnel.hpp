@@ -29,6 +29,9 @@ struct CouplingOptions {
   // Fluid lattice points closer than this (× d) to the membrane surface are removed: the
   // membrane particles carry that shell's volume (mass ρ0 · A_k · d per vertex).
   double clearance_over_d = 0.5;
+  // Lateral (y) offset of the cell's centre from the chamber's midline. 0 is the paper's centred
+  // cell; a small offset probes whether a blocked state is stable against asymmetric passage.
+  double cell_offset_y_m = 0.0;
   MembraneWallRule wall;  // membrane–wall repulsion range and stiffness (wall_repulsion.hpp)
   MembraneWallContact membrane_wall_contact = MembraneWallContact::Repulsion;
   // Membrane particles' pressure: their own equation of state (paper: they are SPH particles

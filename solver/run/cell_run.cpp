@@ -32,6 +32,7 @@ nlohmann::json RunOptions::to_json() const {
             {"max_mach", guards.max_mach}}},
           {"coupling",
            {{"clearance_over_d", coupling.clearance_over_d},
+            {"cell_offset_y_m", coupling.cell_offset_y_m},
             {"wall_range_over_d", coupling.wall.range_over_d},
             {"membrane_wall_contact", to_string(coupling.membrane_wall_contact)},
             {"max_range_m", coupling.wall.max_range_m},

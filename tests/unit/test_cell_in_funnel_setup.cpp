@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "solver/common/errors.hpp"
 #include "solver/coupling/cell_in_funnel.hpp"
 #include "solver/coupling/crossing_counter.hpp"
 #include "solver/geometry/seeding.hpp"
@@ -90,6 +91,29 @@ TEST(CellInFunnelSetup, FluidSpringsAreSizedFromTheLoadWithAGsFloor) {
   none.fluid_spring_floor_over_gs_r0 = 0;
   set_driving_pressure(*sys, s.membrane, none, 2.0);
   EXPECT_NEAR(sys->barrier.stiffness_n_per_m, 20.0 * d, 1e-12);
+}
+
+TEST(CellInFunnelSetup, OffsetCellStartsOffTheMidlineInsideTheFluid) {
+  // A lateral offset moves the whole cell (and its cytoplasm) by that much; one that would put it
+  // within a spacing of the side wall is an input error naming the field (pcrit exits 2).
+  Scene s;
+  s.d_over_r0 = 0.3;
+  CouplingOptions o;
+  const double y0 = build_cell_in_funnel(s, o)->centre_m().y();
+  o.cell_offset_y_m = 0.5e-6;
+  const auto sys = build_cell_in_funnel(s, o);
+  EXPECT_NEAR(sys->centre_m().y() - y0, 0.5e-6, 1e-12);
+  EXPECT_EQ(count_crossings(sys->membrane.mesh(), sys->x_m, sys->fluid->particles(), sys->funnel.length_m()), 0u);
+  double closest = 1e9;
+  for (const auto& x : sys->x_m) closest = std::min(closest, -sys->funnel.sdf(x));
+  EXPECT_GT(closest, sys->wall.range_m);  // no wall force at rest
+  o.cell_offset_y_m = -3e-6;
+  try {
+    build_cell_in_funnel(s, o);
+    ADD_FAILURE() << "no error for a 3 µm offset";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("cell_offset_y_um"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace
