@@ -20,7 +20,7 @@ struct RunOptions {
   double t_max_s = 0.4;                      // simulated time limit (then "undecided")
   double ramp_over_tau = 2.0;                // body force ramps linearly from 0 over this time
   bool ramp_fluid_wall_spring = true;        // the fluid–wall spring ramps too (session 10); false: full k at t = 0
-  double block_window_over_tau = 20.0;       // "stopped" is judged over this window [τ_cell]
+  double block_window_over_tau = 100.0;      // "stopped" is judged over this window [τ_cell] (20 until session 25)
   double block_displacement_over_r0 = 0.01;  // centre displacement over the window below this → stopped
   double sample_interval_over_tau = 0.25;    // trajectory sampling and outcome checks
   double substep_safety = 0.5;               // membrane sub-step = safety · 2/ω_max
@@ -36,7 +36,10 @@ struct RunOptions {
 // cytoplasm more viscous than the plasma needs a window as much longer. With the window in units of
 // μ_out alone, a cell with μ_in = 5 μ_out at 9 Pa (d = 0.3 R0, the paper's pore) was called blocked
 // at 0.326 s while still creeping into the tip; under a 5 × window it crept 1.9 µm further and came
-// to rest where the μ_in = μ_out cell blocks (session 24).
+// to rest where the μ_in = μ_out cell blocks (session 24). 20 τ_cell was still too short: near the
+// threshold a cell pauses or creeps at 1–6 µm/s in the neck for 0.05–0.13 s and then goes through
+// (d = 0.3 R0, μ_in = μ_out: 7.49 and 8.24 Pa blocked under 20 τ, passed under 100 τ; 6.0 Pa blocked
+// under 100 and 300 τ alike, docs/results.md, session 25), so the default is 100 τ_cell.
 double block_window_s(const Scene& scene, const RunOptions& opt);
 
 struct TrajectorySample {

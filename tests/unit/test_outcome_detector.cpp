@@ -79,17 +79,19 @@ TEST(OutcomeDetector, SlowCreepIsNotBlocked) {
 // cytoplasm flowing through it (session 24: μ_in = 5 μ_out was called blocked while still creeping).
 TEST(BlockWindow, FollowsTheMoreViscousFluid) {
   Scene s;
-  const RunOptions o;  // 20 τ
+  const RunOptions o;
+  const double n = o.block_window_over_tau;
+  EXPECT_EQ(n, 100.0);  // session 25: 20 τ called creeping cells blocked (docs/results.md)
   s.fluid.mu_out_pa_s = 1.2e-3;
   const double tau_out = 1.2e-3 * s.membrane.shape.r0_m / s.membrane.gs_n_per_m;
   s.fluid.mu_in_pa_s = 1.2e-3;
-  EXPECT_NEAR(block_window_s(s, o), 20 * tau_out, 1e-12 * tau_out);
+  EXPECT_NEAR(block_window_s(s, o), n * tau_out, 1e-12 * tau_out);
   s.fluid.mu_in_pa_s = 6e-3;  // ratio 5, the scene default
-  EXPECT_NEAR(block_window_s(s, o), 100 * tau_out, 1e-12 * tau_out);
+  EXPECT_NEAR(block_window_s(s, o), 5 * n * tau_out, 1e-12 * tau_out);
   s.fluid.mu_in_pa_s = 0.6e-3;  // a thinner cytoplasm does not shorten it below the plasma's
-  EXPECT_NEAR(block_window_s(s, o), 20 * tau_out, 1e-12 * tau_out);
+  EXPECT_NEAR(block_window_s(s, o), n * tau_out, 1e-12 * tau_out);
   s.membrane.gs_n_per_m *= 2;  // and it follows the membrane's stiffness
-  EXPECT_NEAR(block_window_s(s, o), 10 * tau_out, 1e-12 * tau_out);
+  EXPECT_NEAR(block_window_s(s, o), 0.5 * n * tau_out, 1e-12 * tau_out);
 }
 
 }  // namespace
