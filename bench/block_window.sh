@@ -42,7 +42,7 @@ for name in sorted(os.listdir(out)):
     j = json.load(open(s))
     last = list(csv.DictReader(open(os.path.join(out, name, "trajectory.csv"))))[-1]
     dp, w = name[2:].split("_w")
-    rows.append(dict(dp_pa=dp, window_over_tau=w, window_s="%.4f" % j["block_window_s"], outcome=j["outcome"],
+    rows.append(dict(dp_pa=dp, window_over_tau=w, window_s="%.4f" % j["block_window_s"] if "block_window_s" in j else "", outcome=j["outcome"],
                      t_sim_s="%.4f" % j["t_sim_s"], x_c_um="%.2f" % float(last["x_c_um"]),
                      front_um="%.2f" % float(last["x_max_um"]), wall_s="%.0f" % j["wall_s"],
                      fluid_crossings=j["fluid_crossings"]))
@@ -58,7 +58,8 @@ plots=""
 for d in "$OUT"/dp*_w*; do
   [ -f "$d/trajectory.csv" ] || continue
   name=$(basename "$d")
-  plots="$plots\"$d/trajectory.csv\" using 1:2 skip 1 with lines lw 2 title \"$name\", "
+  label=$(echo "$name" | sed 's/^dp\(.*\)_w\(.*\)$/\1 Pa, \2 τ/')
+  plots="$plots\"$d/trajectory.csv\" using 1:2 skip 1 with lines lw 2 title \"$label\", "
 done
 gnuplot <<GP
 set terminal pngcairo size 900,600

@@ -67,6 +67,10 @@ TEST(CoarseCellRun, RigidCellBlocksAtTheTaper) {
   s.fluid.density_scale = 2.5;  // Re ≤ 0.1 at 50 Pa (0.115 measured at 3.0)
   RunOptions o;
   o.t_max_s = 0.03;
+  // The window of sessions 4–24. Under the 100 τ default (session 25) the blocked cell sits at 50 Pa
+  // five times longer, and the peak-particle Re of that dwell reached 0.31 (density scale 2.5); the
+  // Re bound below is for the approach and the stop, which this window covers.
+  o.block_window_over_tau = 20.0;
   CellRun run(s, o);
   const RunSummary r = run.run();
   EXPECT_EQ(r.outcome, Outcome::Blocked) << "t_sim " << r.t_sim_s << " s";
