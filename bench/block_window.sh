@@ -31,29 +31,7 @@ for w in $WINDOWS; do
   done
 done
 wait
-python3 - "$OUT" <<'PY'
-import csv, json, os, sys
-out = sys.argv[1]
-rows = []
-for name in sorted(os.listdir(out)):
-    s = os.path.join(out, name, "summary.json")
-    if not os.path.isfile(s):
-        continue
-    j = json.load(open(s))
-    last = list(csv.DictReader(open(os.path.join(out, name, "trajectory.csv"))))[-1]
-    dp, w = name[2:].split("_w")
-    rows.append(dict(dp_pa=dp, window_over_tau=w, window_s="%.4f" % j["block_window_s"] if "block_window_s" in j else "", outcome=j["outcome"],
-                     t_sim_s="%.4f" % j["t_sim_s"], x_c_um="%.2f" % float(last["x_c_um"]),
-                     front_um="%.2f" % float(last["x_max_um"]), wall_s="%.0f" % j["wall_s"],
-                     fluid_crossings=j["fluid_crossings"]))
-rows.sort(key=lambda r: (float(r["dp_pa"]), float(r["window_over_tau"])))
-with open(os.path.join(out, "block_window.csv"), "w", newline="") as f:
-    w = csv.DictWriter(f, fieldnames=list(rows[0]))
-    w.writeheader()
-    w.writerows(rows)
-for r in rows:
-    print(",".join(str(v) for v in r.values()))
-PY
+python3 bench/summarise_runs.py "$OUT" "$OUT/block_window.csv" '^dp(?P<dp_pa>[^_]+)_w(?P<window_over_tau>[0-9.]+)$'
 plots=""
 for d in "$OUT"/dp*_w*; do
   [ -f "$d/trajectory.csv" ] || continue

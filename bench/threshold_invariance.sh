@@ -40,27 +40,4 @@ variant() {  # name options…
 variant base --mu-in-pa-s 1.2e-3 --density-scale 7.5
 variant muin6 --mu-in-pa-s 6e-3 --density-scale 7.5
 variant density15 --mu-in-pa-s 1.2e-3 --density-scale 15
-python3 - "$OUT" <<'PY'
-import csv, json, os, sys
-out = sys.argv[1]
-rows = []
-for name in sorted(os.listdir(out)):
-    s = os.path.join(out, name, "summary.json")
-    if not os.path.isfile(s):
-        continue
-    j = json.load(open(s))
-    traj = list(csv.DictReader(open(os.path.join(out, name, "trajectory.csv"))))
-    last = traj[-1]
-    variant, dp = name.rsplit("_dp", 1)
-    rows.append(dict(variant=variant, dp_pa=dp, outcome=j["outcome"], t_sim_s="%.4f" % j["t_sim_s"],
-                     x_c_um="%.2f" % float(last["x_c_um"]), front_um="%.2f" % float(last["x_max_um"]),
-                     steps=j["steps"], wall_s="%.0f" % j["wall_s"], reynolds="%.3f" % j["reynolds"],
-                     mach="%.3f" % j["mach"], max_area_error="%.4f" % j["max_area_error"],
-                     max_volume_error="%.4f" % j["max_volume_error"], fluid_crossings=j["fluid_crossings"]))
-with open(os.path.join(out, "threshold_invariance.csv"), "w", newline="") as f:
-    w = csv.DictWriter(f, fieldnames=list(rows[0]))
-    w.writeheader()
-    w.writerows(rows)
-for r in rows:
-    print(",".join(str(v) for v in r.values()))
-PY
+python3 bench/summarise_runs.py "$OUT" "$OUT/threshold_invariance.csv" '^(?P<variant>.+)_dp(?P<dp_pa>[^_]+)$'
