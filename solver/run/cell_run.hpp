@@ -38,7 +38,7 @@ struct RunOptions {
 // at 0.326 s while still creeping into the tip; under a 5 × window it crept 1.9 µm further and came
 // to rest where the μ_in = μ_out cell blocks (session 24). 20 τ_cell was still too short: near the
 // threshold a cell pauses or creeps at 1–6 µm/s in the neck for 0.05–0.13 s and then goes through
-// (d = 0.3 R0, μ_in = μ_out: 7.49 and 8.24 Pa blocked under 20 τ, passed under 100 τ; 6.0 Pa blocked
+// (d = 0.3 R0, μ_in = μ_out: 7.49 and 8.24 Pa blocked under 20 τ, passed under 100 τ; 6.0, 7.1 Pa blocked
 // under 100 and 300 τ alike, docs/results.md, session 25), so the default is 100 τ_cell.
 double block_window_s(const Scene& scene, const RunOptions& opt);
 
