@@ -140,9 +140,13 @@ void clear_extra_forces(sph::Particles& p) {
 }
 }  // namespace
 
+double relaxation_time_s(const Scene& scene, double mu_pa_s) {
+  return mu_pa_s * scene.membrane.shape.r0_m / scene.membrane.gs_n_per_m;
+}
+
 double block_window_s(const Scene& scene, const RunOptions& opt) {
-  const double mu = std::max(scene.fluid.mu_in_pa_s, scene.fluid.mu_out_pa_s);
-  return opt.block_window_over_tau * mu * scene.membrane.shape.r0_m / scene.membrane.gs_n_per_m;
+  return opt.block_window_over_tau *
+         relaxation_time_s(scene, std::max(scene.fluid.mu_in_pa_s, scene.fluid.mu_out_pa_s));
 }
 
 RunSummary CellRun::run(double t_max_factor, RunObserver* observer, double progress_interval_s) {
@@ -152,7 +156,7 @@ RunSummary CellRun::run(double t_max_factor, RunObserver* observer, double progr
   const MembraneModel& model = sys.membrane;
   const std::size_t nv = sys.x_m.size();
   const double r0 = scene_.membrane.shape.r0_m;
-  const double tau = scene_.fluid.mu_out_pa_s * r0 / scene_.membrane.gs_n_per_m;
+  const double tau = relaxation_time_s(scene_, scene_.fluid.mu_out_pa_s);
   const double t_max = opt_.t_max_s * t_max_factor;
   const double ramp = warm_ ? 0.0 : opt_.ramp_over_tau * tau;
   // The fluid–wall spring ramps over the body force's ramp, but never faster than the flow moves

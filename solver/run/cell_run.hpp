@@ -31,6 +31,10 @@ struct RunOptions {
   nlohmann::json to_json() const;  // everything here, for cache keys and summaries
 };
 
+// τ = μ R0 / G_s [s]: the membrane's viscous relaxation time in a fluid of viscosity μ. The unit of
+// a run's time scales: μ_out for the ramp and the sampling, max(μ_in, μ_out) for the blocked window.
+double relaxation_time_s(const Scene& scene, double mu_pa_s);
+
 // Window over which a cell that has stopped is judged blocked: block_window_over_tau ·
 // max(μ_in, μ_out) R0/G_s. A neck creeps at the pace of the cytoplasm that flows through it, so a
 // cytoplasm more viscous than the plasma needs a window as much longer. With the window in units of

@@ -84,6 +84,7 @@ TEST(BlockWindow, FollowsTheMoreViscousFluid) {
   EXPECT_EQ(n, 100.0);  // session 25: 20 τ called creeping cells blocked (docs/results.md)
   s.fluid.mu_out_pa_s = 1.2e-3;
   const double tau_out = 1.2e-3 * s.membrane.shape.r0_m / s.membrane.gs_n_per_m;
+  EXPECT_NEAR(relaxation_time_s(s, 1.2e-3), tau_out, 1e-12 * tau_out);
   s.fluid.mu_in_pa_s = 1.2e-3;
   EXPECT_NEAR(block_window_s(s, o), n * tau_out, 1e-12 * tau_out);
   s.fluid.mu_in_pa_s = 6e-3;  // ratio 5, the scene default

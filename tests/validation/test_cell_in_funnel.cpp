@@ -112,7 +112,7 @@ Scene stiff_scene(double stiff, double dp_pa, double density_scale) {
   return s;
 }
 
-double tau_s(const Scene& s) { return s.fluid.mu_out_pa_s * s.membrane.shape.r0_m / s.membrane.gs_n_per_m; }
+double tau_s(const Scene& s) { return relaxation_time_s(s, s.fluid.mu_out_pa_s); }
 
 RunSummary run_for_taus(const Scene& s, double taus) {
   RunOptions o;
