@@ -8,6 +8,7 @@
 #   base       μ_in = μ_out = 1.2 mPa·s, density scale 7.5 (the table's)
 #   muin6      μ_in = 6 mPa·s (viscosity ratio 5, the scene default)
 #   density15  density scale 15 (× 2)
+#   density3.75  density scale 3.75 (÷ 2; session 26: the scale moves the threshold)
 # Two runs at a time, one thread each; a run whose summary exists is not run again. Writes
 # OUT/<variant>_dp<P>/ (trajectory, summary, log) and OUT/threshold_invariance.csv.
 # Usage: [PCRIT=build/pcrit] [OUT=dir] [DPS="7.1 7.49"] bench/threshold_invariance.sh
@@ -38,4 +39,5 @@ variant() {  # name options…
 variant base --mu-in-pa-s 1.2e-3 --density-scale 7.5
 variant muin6 --mu-in-pa-s 6e-3 --density-scale 7.5
 variant density15 --mu-in-pa-s 1.2e-3 --density-scale 15
+variant density3.75 --mu-in-pa-s 1.2e-3 --density-scale 3.75
 python3 bench/summarise_runs.py "$OUT" "$OUT/threshold_invariance.csv" '^(?P<variant>.+)_dp(?P<dp_pa>[^_]+)$'
