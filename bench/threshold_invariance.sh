@@ -4,11 +4,11 @@
 # bench/sph_table_options.sh), under the 100 τ_cell blocked window (session 25), main's binary blocks at
 # 7.1 Pa and passes at 7.49 Pa (docs/results.md), so those are the default pressures: one run on each
 # side of the base threshold. (Session 24 used 8.239 and 9.0 Pa, bracketed under the old 20 τ window.)
-# Each pressure runs three ways, one thing changed at a time:
+# Each pressure runs four ways, one thing changed at a time:
 #   base       μ_in = μ_out = 1.2 mPa·s, density scale 7.5 (the table's)
 #   muin6      μ_in = 6 mPa·s (viscosity ratio 5, the scene default)
 #   density15  density scale 15 (× 2)
-#   density3.75  density scale 3.75 (÷ 2; session 26: the scale moves the threshold)
+#   density3.75  density scale 3.75 (÷ 2; session 26: under 100 τ it blocked where the base passes, under 300 τ it passed)
 # Two runs at a time, one thread each; a run whose summary exists is not run again. Writes
 # OUT/<variant>_dp<P>/ (trajectory, summary, log) and OUT/threshold_invariance.csv.
 # Usage: [PCRIT=build/pcrit] [OUT=dir] [DPS="7.1 7.49"] bench/threshold_invariance.sh
