@@ -29,6 +29,13 @@ void add_run_options(CLI::App* sub, RunOptions& r) {
   sub->add_option("--block-displacement-over-r0", r.block_displacement_over_r0,
                   "centre displacement over the window below which the cell has stopped [R0]")
       ->check(CLI::Range(1e-5, 0.5))->capture_default_str()->group(g);
+  sub->add_option_function<double>(
+         "--block-probe-um", [&r](double v) { r.block_probe_m = v * 1e-6; },
+         "probe of the rest state [µm] (0: off): a cell that comes to rest in the funnel is moved this far "
+         "sideways, away from the midline, and judged again over a new window (blocked only if it rests again); "
+         "keep it below the membrane–wall repulsion range (--wall-range-max-um), or vertices start inside it")
+      ->default_str(short_number(r.block_probe_m * 1e6))
+      ->check(CLI::Range(0.0, 1.0))->group(g);
   sub->add_option("--sample-interval-over-tau", r.sample_interval_over_tau,
                   "trajectory sampling and outcome checks [τ]")
       ->check(CLI::Range(0.01, 10.0))->capture_default_str()->group(g);

@@ -139,4 +139,16 @@ void set_driving_pressure(CellInFunnel& sys, const MembraneParams& membrane, con
   sys.fluid->set_background_pressure(o.background_over_dp * dp_pa);
 }
 
+void shift_cell(CellInFunnel& sys, const Vec3& delta_m) {
+  sph::Particles& p = sys.fluid->particles();
+  const sph::Domain& box = sys.fluid->domain();
+  for (std::size_t v = 0; v < sys.x_m.size(); ++v) sys.x_m[v] += delta_m;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.phase[i] != sph::Phase::Membrane && p.phase[i] != sph::Phase::Cytoplasm) continue;
+    p.x[i] = box.wrap(0, p.x[i] + delta_m.x());
+    p.y[i] += delta_m.y();
+    p.z[i] += delta_m.z();
+  }
+}
+
 }  // namespace pcrit

@@ -104,4 +104,8 @@ std::unique_ptr<CellInFunnel> build_cell_in_funnel(const Scene& scene, const Cou
 void set_driving_pressure(CellInFunnel& sys, const MembraneParams& membrane, const CouplingOptions& options,
                           double dp_pa);
 
+// Moves the cell rigidly by `delta_m`: its membrane particles and the cytoplasm, velocities kept;
+// the plasma stays. The probe of a resting cell (RunOptions::block_probe_m) uses it.
+void shift_cell(CellInFunnel& sys, const Vec3& delta_m);
+
 }  // namespace pcrit

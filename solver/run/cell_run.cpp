@@ -21,6 +21,7 @@ nlohmann::json RunOptions::to_json() const {
           {"ramp_fluid_wall_spring", ramp_fluid_wall_spring},
           {"block_window_over_tau", block_window_over_tau},
           {"block_displacement_over_r0", block_displacement_over_r0},
+          {"block_probe_m", block_probe_m},
           {"sample_interval_over_tau", sample_interval_over_tau},
           {"substep_safety", substep_safety},
           {"substep_refresh_steps", substep_refresh_steps},
@@ -64,6 +65,8 @@ nlohmann::json RunSummary::to_json() const {
           {"density_scale", density_scale},
           {"tau_s", tau_s},
           {"block_window_s", block_window_s},
+          {"probe_t_s", probe_t_s >= 0 ? nlohmann::json(probe_t_s) : nlohmann::json(nullptr)},
+          {"probe_dy_m", probe_dy_m},
           {"dt_s", dt_s},
           {"dt_limit", dt_limit},
           {"membrane_substeps", membrane_substeps},
@@ -253,6 +256,17 @@ RunSummary CellRun::run(double t_max_factor, RunObserver* observer, double progr
       throw_if_interrupted();
       outcome = sample();
       next_sample += sample_dt;
+      if (outcome == Outcome::Blocked && opt_.block_probe_m > 0 && sum.probe_t_s < 0) {
+        // The probe (RunOptions::block_probe_m): shift the resting cell away from the midline and
+        // judge it again over a fresh window.
+        sum.probe_dy_m = sum.trajectory.back().centre_m.y() >= 0 ? opt_.block_probe_m : -opt_.block_probe_m;
+        sum.probe_t_s = t;
+        shift_cell(sys, Vec3(0, sum.probe_dy_m, 0));
+        OutcomeCriteria again = crit;
+        again.earliest_block_s = t + crit.window_s;
+        detector = OutcomeDetector(again);
+        outcome = Outcome::Undecided;
+      }
       if (outcome != Outcome::Undecided || t >= t_max) break;
     }
     fluid.set_body_force_factor(ramp_factor(t, ramp));

@@ -22,6 +22,12 @@ struct RunOptions {
   bool ramp_fluid_wall_spring = true;        // the fluid–wall spring ramps too (session 10); false: full k at t = 0
   double block_window_over_tau = 100.0;      // "stopped" is judged over this window [τ_cell] (20 until session 25)
   double block_displacement_over_r0 = 0.01;  // centre displacement over the window below this → stopped
+  // Probe of the rest state (0: off). When the cell first comes to rest in the funnel it is moved
+  // sideways by this much, away from the midline (the side its centre already leans to), and
+  // judged again over a new window: blocked only if it comes to rest again. Near the threshold a
+  // cell can rest in the neck for 0.2 s and then go through after a slow sideways drift
+  // (docs/results.md, session 26), so a verdict after one quiet window may be a wait.
+  double block_probe_m = 0.0;
   double sample_interval_over_tau = 0.25;    // trajectory sampling and outcome checks
   double substep_safety = 0.5;               // membrane sub-step = safety · 2/ω_max
   int substep_refresh_steps = 500;           // re-estimate ω_max this often
@@ -62,6 +68,8 @@ struct RunSummary {
   double reynolds = 0, reynolds_physical = 0, mach = 0, capillary = 0;  // at the peak fluid velocity
   double max_velocity_m_per_s = 0, sound_speed_m_per_s = 0, density_scale = 1, tau_s = 0;
   double block_window_s = 0;  // the window of the blocked criterion (block_window_s())
+  double probe_t_s = -1;      // when the rest-state probe moved the cell (< 0: it did not)
+  double probe_dy_m = 0;      // the probe's sideways shift (signed)
   double dt_s = 0;           // last fluid step
   std::string dt_limit;      // criterion that set it most often
   int membrane_substeps = 0; // largest number of sub-steps per fluid step

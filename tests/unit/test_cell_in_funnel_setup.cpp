@@ -116,5 +116,31 @@ TEST(CellInFunnelSetup, OffsetCellStartsOffTheMidlineInsideTheFluid) {
   }
 }
 
+TEST(CellInFunnelSetup, ShiftMovesTheCellAndItsCytoplasmOnly) {
+  // The rest-state probe (RunOptions::block_probe_m) moves the membrane and the cytoplasm by the
+  // same vector, the SPH copies of the vertices with them; plasma and walls stay; nothing crosses.
+  Scene s;
+  s.d_over_r0 = 0.3;
+  const auto sys = build_cell_in_funnel(s, CouplingOptions{});
+  const sph::Particles& p = sys->fluid->particles();
+  const std::vector<double> x0 = p.x, y0 = p.y, z0 = p.z;
+  const Vec3 c0 = sys->centre_m();
+  const Vec3 delta(0.0, -0.05e-6, 0.0);
+  shift_cell(*sys, delta);
+  EXPECT_NEAR((sys->centre_m() - c0 - delta).norm(), 0.0, 1e-15);
+  std::size_t moved = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const bool cell = p.phase[i] == sph::Phase::Membrane || p.phase[i] == sph::Phase::Cytoplasm;
+    EXPECT_EQ(p.x[i], x0[i]);
+    EXPECT_EQ(p.z[i], z0[i]);
+    EXPECT_DOUBLE_EQ(p.y[i], cell ? y0[i] + delta.y() : y0[i]) << "particle " << i;
+    moved += cell;
+  }
+  EXPECT_EQ(moved, sys->cytoplasm + sys->x_m.size());
+  for (std::size_t v = 0; v < sys->x_m.size(); ++v)
+    EXPECT_EQ(p.y[p.index_of_id[sys->vertex_id[v]]], sys->x_m[v].y());
+  EXPECT_EQ(count_crossings(sys->membrane.mesh(), sys->x_m, p, sys->funnel.length_m()), 0u);
+}
+
 }  // namespace
 }  // namespace pcrit

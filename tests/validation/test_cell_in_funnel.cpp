@@ -13,6 +13,8 @@
 // (Blocking of the healthy cell takes 10⁵ steps or more at d = 0.15 R0: docs/results.md.)
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "solver/run/cell_run.hpp"
 
 namespace pcrit {
@@ -80,6 +82,33 @@ TEST(CoarseCellRun, RigidCellBlocksAtTheTaper) {
   EXPECT_LT(r.max_area_error, 0.02);
   EXPECT_LT(r.max_volume_error, 0.02);
   EXPECT_LE(r.reynolds, 0.1);
+}
+
+TEST(CoarseCellRun, RigidCellStaysBlockedAfterTheRestStateProbe) {
+  // The probe (RunOptions::block_probe_m): the stopped cell is moved 0.05 µm sideways, half the
+  // membrane–wall repulsion range, and judged again over a new window. The rigid cell comes back to
+  // rest in the taper, so the verdict stands, one window or more after the probe.
+  Scene s = coarse_scene(50.0);
+  s.geometry.w_m = 1.8e-6;
+  s.membrane.gs_n_per_m *= 100;
+  s.membrane.kappa_j *= 100;
+  s.fluid.mu_in_pa_s = s.fluid.mu_out_pa_s;
+  s.fluid.density_scale = 2.5;
+  RunOptions o;
+  o.t_max_s = 0.03;
+  o.block_window_over_tau = 20.0;  // as RigidCellBlocksAtTheTaper
+  o.block_probe_m = 0.05e-6;
+  CellRun run(s, o);
+  const RunSummary r = run.run();
+  EXPECT_EQ(r.outcome, Outcome::Blocked) << "t_sim " << r.t_sim_s << " s";
+  ASSERT_GE(r.probe_t_s, o.ramp_over_tau * r.tau_s + r.block_window_s);  // after a first quiet window
+  EXPECT_EQ(std::abs(r.probe_dy_m), o.block_probe_m);
+  EXPECT_GE(r.t_sim_s, r.probe_t_s + r.block_window_s);
+  EXPECT_LT(r.t_sim_s, o.t_max_s);
+  ASSERT_FALSE(r.trajectory.empty());
+  EXPECT_LT(r.trajectory.back().x_max_m, 24e-6);
+  EXPECT_LT(r.max_area_error, 0.02);
+  EXPECT_LT(r.max_volume_error, 0.02);
 }
 
 TEST(CoarseCellRun, AHighPressurePassesThePaperPore) {
