@@ -33,7 +33,8 @@ void add_run_options(CLI::App* sub, RunOptions& r) {
          "--block-probe-um", [&r](double v) { r.block_probe_m = v * 1e-6; },
          "probe of the rest state [µm] (0: off): a cell that comes to rest in the funnel is moved this far "
          "sideways, away from the midline, and judged again over a new window (blocked only if it rests again); "
-         "keep it below the membrane–wall repulsion range (--wall-range-max-um), or vertices start inside it")
+         "keep it below the membrane–wall repulsion range (--wall-range-max-um, 0.1 µm by default), or it pushes the membrane "
+         "into the wall on that side")
       ->default_str(short_number(r.block_probe_m * 1e6))
       ->check(CLI::Range(0.0, 1.0))->group(g);
   sub->add_option("--sample-interval-over-tau", r.sample_interval_over_tau,

@@ -11,12 +11,18 @@
 #   density3.75  density scale 3.75 (÷ 2; session 26: under 100 τ it blocked where the base passes, under 300 τ it passed)
 # Two runs at a time, one thread each; a run whose summary exists is not run again. Writes
 # OUT/<variant>_dp<P>/ (trajectory, summary, log) and OUT/threshold_invariance.csv.
-# Usage: [PCRIT=build/pcrit] [OUT=dir] [DPS="7.1 7.49"] bench/threshold_invariance.sh
+# WINDOW: the blocked window [τ_cell] (session 27: under 1000 τ density15 passes 6.75 Pa after resting
+# 1 s; give T_MAX ≥ 2.5 s with it). VARIANTS: which of the four to run.
+# Usage: [PCRIT=build/pcrit] [OUT=dir] [DPS="7.1 7.49"] [WINDOW=100] [T_MAX=1.5]
+#        [VARIANTS="base muin6 density15 density3.75"] bench/threshold_invariance.sh
 set -eu
 cd "$(dirname "$0")/.."
 PCRIT=${PCRIT:-build/pcrit}
 OUT=${OUT:-build/threshold_invariance}
 DPS=${DPS:-"7.1 7.49"}
+WINDOW=${WINDOW:-100}
+T_MAX=${T_MAX:-1.5}
+VARIANTS=${VARIANTS:-"base muin6 density15 density3.75"}
 mkdir -p "$OUT"
 run() {  # variant dp extra options…
   v=$1 dp=$2
@@ -26,13 +32,15 @@ run() {  # variant dp extra options…
   mkdir -p "$dir"
   # t_max 1.5 s: μ_in × 5 slows the deformation in the taper and makes the blocked window 0.47 s.
   OMP_NUM_THREADS=1 OMP_WAIT_POLICY=PASSIVE "$PCRIT" simulate --config data/scenes/wu2015.toml \
-    --d-over-r0 0.3 --t-max-s 1.5 --dp-pa "$dp" "$@" --out "$dir" --json "$dir/summary.json" \
+    --d-over-r0 0.3 --t-max-s "$T_MAX" --block-window-over-tau "$WINDOW" --dp-pa "$dp" "$@" \
+    --out "$dir" --json "$dir/summary.json" \
     > "$dir/log.txt" 2>&1 || echo "$v $dp: exit $?" >> "$OUT/failures.txt"
 }
 # Both pressures of one variant side by side (similar run times, so the cores stay busy).
 variant() {  # name options…
   v=$1
   shift
+  case " $VARIANTS " in *" $v "*) ;; *) return 0 ;; esac
   for dp in $DPS; do run "$v" "$dp" "$@" & done
   wait
 }
