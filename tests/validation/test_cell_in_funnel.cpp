@@ -3,7 +3,8 @@
 //    proportional to ΔP (Re ≪ 1), whatever the density scale (the two runs use different
 //    ones); area, volume and the membrane's seal hold on the way.
 //  - Rigid limit: a cell 100 × stiffer than a healthy one stops at the taper at a pressure
-//    ten times the healthy ΔP_c, and the run stops as soon as that is known.
+//    ten times the healthy ΔP_c, and the run stops as soon as that is known; moved sideways by the
+//    rest-state probe, it comes back to rest.
 //  - Passing: at three times the membrane-only ΔP_c of this resolution (≈ 13 Pa,
 //    docs/results.md session 8) the healthy cell goes through the paper's 2.4 µm × 3 µm tip, with
 //    area, volume and the seal holding.
@@ -84,33 +85,6 @@ TEST(CoarseCellRun, RigidCellBlocksAtTheTaper) {
   EXPECT_LE(r.reynolds, 0.1);
 }
 
-TEST(CoarseCellRun, RigidCellStaysBlockedAfterTheRestStateProbe) {
-  // The probe (RunOptions::block_probe_m): the stopped cell is moved 0.05 µm sideways, half the
-  // membrane–wall repulsion range, and judged again over a new window. The rigid cell comes back to
-  // rest in the taper, so the verdict stands, one window or more after the probe.
-  Scene s = coarse_scene(50.0);
-  s.geometry.w_m = 1.8e-6;
-  s.membrane.gs_n_per_m *= 100;
-  s.membrane.kappa_j *= 100;
-  s.fluid.mu_in_pa_s = s.fluid.mu_out_pa_s;
-  s.fluid.density_scale = 2.5;
-  RunOptions o;
-  o.t_max_s = 0.03;
-  o.block_window_over_tau = 20.0;  // as RigidCellBlocksAtTheTaper
-  o.block_probe_m = 0.05e-6;
-  CellRun run(s, o);
-  const RunSummary r = run.run();
-  EXPECT_EQ(r.outcome, Outcome::Blocked) << "t_sim " << r.t_sim_s << " s";
-  ASSERT_GE(r.probe_t_s, o.ramp_over_tau * r.tau_s + r.block_window_s);  // after a first quiet window
-  EXPECT_EQ(std::abs(r.probe_dy_m), o.block_probe_m);
-  EXPECT_GE(r.t_sim_s, r.probe_t_s + r.block_window_s);
-  EXPECT_LT(r.t_sim_s, o.t_max_s);
-  ASSERT_FALSE(r.trajectory.empty());
-  EXPECT_LT(r.trajectory.back().x_max_m, 24e-6);
-  EXPECT_LT(r.max_area_error, 0.02);
-  EXPECT_LT(r.max_volume_error, 0.02);
-}
-
 TEST(CoarseCellRun, AHighPressurePassesThePaperPore) {
   Scene s = coarse_scene(40.0);  // density scale 2.25
   s.fluid.mu_in_pa_s = s.fluid.mu_out_pa_s;  // the 5 × viscous step limit would cost 5 × the steps
@@ -148,6 +122,28 @@ RunSummary run_for_taus(const Scene& s, double taus) {
   o.t_max_s = taus * tau_s(s);
   CellRun run(s, o);
   return run.run();
+}
+
+TEST(CoarseCellRun, RigidCellStaysBlockedAfterTheRestStateProbe) {
+  // The probe (RunOptions::block_probe_m): the stopped cell is moved 0.05 µm sideways, half the
+  // membrane–wall repulsion range, and judged again over a new window. The rigid cell comes back to
+  // rest in the taper, so the verdict stands, one window or more after the probe.
+  const Scene s = stiff_scene(100.0, 50.0, 2.5);  // RigidCellBlocksAtTheTaper's scene
+  RunOptions o;
+  o.t_max_s = 0.03;
+  o.block_window_over_tau = 20.0;  // as RigidCellBlocksAtTheTaper
+  o.block_probe_m = 0.05e-6;
+  CellRun run(s, o);
+  const RunSummary r = run.run();
+  EXPECT_EQ(r.outcome, Outcome::Blocked) << "t_sim " << r.t_sim_s << " s";
+  ASSERT_GE(r.probe_t_s, o.ramp_over_tau * r.tau_s + r.block_window_s);  // after a first quiet window
+  EXPECT_EQ(std::abs(r.probe_dy_m), o.block_probe_m);
+  EXPECT_GE(r.t_sim_s, r.probe_t_s + r.block_window_s);
+  EXPECT_LT(r.t_sim_s, o.t_max_s);
+  ASSERT_FALSE(r.trajectory.empty());
+  EXPECT_LT(r.trajectory.back().x_max_m, 24e-6);
+  EXPECT_LT(r.max_area_error, 0.02);
+  EXPECT_LT(r.max_volume_error, 0.02);
 }
 
 // A run that ended undecided and is asked for twice its t_max goes on from where it stopped
