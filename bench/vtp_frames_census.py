@@ -13,26 +13,22 @@ import statistics
 import sys
 import xml.etree.ElementTree as ET
 
+from vtp_neck_census import cytoplasm_census, read_frame
+
 d = sys.argv[1]
 given = [float(a) for a in sys.argv[2:4]]
 tip, neck = given + [24.0, 0.8][len(given):]
 for ds in ET.parse(os.path.join(d, "particles.pvd")).getroot().iter("DataSet"):
     t = float(ds.get("timestep"))
     try:
-        root = ET.parse(os.path.join(d, ds.get("file"))).getroot()
+        phase, p, x = read_frame(os.path.join(d, ds.get("file")))
     except ET.ParseError:  # a frame cut short by an interrupted run
         continue
-    arrays = {a.get("Name"): a for a in root.findall(".//PointData/DataArray")}
-    phase = [int(float(v)) for v in next(a for n, a in arrays.items() if n.startswith("phase")).text.split()]
-    p = [float(v) for v in arrays["pressure_pa"].text.split()]
-    xyz = [float(v) * 1e6 for v in root.find(".//Points/DataArray").text.split()]
-    x = [xyz[3 * i] for i in range(len(phase))]
-    cyt = [(xi, pi) for xi, pi, ph in zip(x, p, phase) if ph == 1]
+    groups = cytoplasm_census(x, p, phase, tip, neck)
+    cyt = [c for g in groups.values() for c in g]
     mem = [pi for pi, ph in zip(p, phase) if ph == 2]
     plasma = [pi for pi, ph in zip(p, phase) if ph == 0]
-    up = sum(1 for xi, _ in cyt if xi < tip - neck)
-    down = sum(1 for xi, _ in cyt if xi > tip + neck)
-    print(f"t={t:.4f} cyt up/neck/down {up}/{len(cyt) - up - down}/{down}  "
+    print(f"t={t:.4f} cyt up/neck/down {len(groups['upstream'])}/{len(groups['neck'])}/{len(groups['downstream'])}  "
           f"p_cyt mean {statistics.mean(pi for _, pi in cyt):6.2f}  "
           f"p_mem min/mean/max {min(mem):7.2f}/{statistics.mean(mem):6.2f}/{max(mem):7.2f}  "
           f"p_plasma min/max {min(plasma):6.2f}/{max(plasma):6.2f}")

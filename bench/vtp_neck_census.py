@@ -14,32 +14,46 @@ import statistics
 import sys
 import xml.etree.ElementTree as ET
 
-path = sys.argv[1]
-given = [float(a) for a in sys.argv[2:5]]
-tip, period, neck = given + [24.0, 24.0, 0.8][len(given):]
-root = ET.parse(path).getroot()
-arrays = {a.get("Name"): a for a in root.findall(".//PointData/DataArray")}
-phase = [int(float(v)) for v in next(a for n, a in arrays.items() if n.startswith("phase")).text.split()]
-pressure = [float(v) for v in arrays["pressure_pa"].text.split()]
-xyz = [float(v) * 1e6 for v in root.find(".//Points/DataArray").text.split()]
-x = [xyz[3 * i] for i in range(len(phase))]
-cell_x = [xi + period if ph in (1, 2) and xi < period / 2 else xi for xi, ph in zip(x, phase)]
+
+def read_frame(path):
+    """(phase, pressure [Pa], x [µm]) of every particle of one particle frame."""
+    root = ET.parse(path).getroot()
+    arrays = {a.get("Name"): a for a in root.findall(".//PointData/DataArray")}
+    phase = [int(float(v)) for v in next(a for n, a in arrays.items() if n.startswith("phase")).text.split()]
+    pressure = [float(v) for v in arrays["pressure_pa"].text.split()]
+    xyz = [float(v) * 1e6 for v in root.find(".//Points/DataArray").text.split()]
+    return phase, pressure, [xyz[3 * i] for i in range(len(phase))]
+
+
+def cytoplasm_census(x, pressure, phase, tip, neck):
+    """The cytoplasm particles' (x, p) upstream of, in and downstream of the neck tip ± neck."""
+    cyt = [(cx, p) for cx, p, ph in zip(x, pressure, phase) if ph == 1]
+    return {"upstream": [c for c in cyt if c[0] < tip - neck],
+            "neck": [c for c in cyt if tip - neck <= c[0] <= tip + neck],
+            "downstream": [c for c in cyt if c[0] > tip + neck]}
 
 
 def mean(values):
     return f"{statistics.mean(values):.1f}" if values else "—"
 
 
-cyt = [(cx, p) for cx, p, ph in zip(cell_x, pressure, phase) if ph == 1]
-groups = {"upstream": [c for c in cyt if c[0] < tip - neck],
-          "neck": [c for c in cyt if tip - neck <= c[0] <= tip + neck],
-          "downstream": [c for c in cyt if c[0] > tip + neck]}
-print(f"{path}: {len(cyt)} cytoplasm particles, tip at x = {tip} µm, neck ± {neck} µm")
-for name, g in groups.items():
-    print(f"  {name:10s} {len(g):4d}  mean p {mean([p for _, p in g])} Pa")
-mem = [cx for cx, ph in zip(cell_x, phase) if ph == 2]
-lo, hi = min(mem), max(mem)
-up = [p for xi, p, ph in zip(x, pressure, phase) if ph == 0 and lo - 4 <= xi < lo]
-front = hi % period  # the cell's front as written (wrapped when it is past the tip)
-down = [p for xi, p, ph in zip(x, pressure, phase) if ph == 0 and front < xi <= front + 4]
-print(f"  membrane x in [{lo:.2f}, {hi:.2f}] µm; plasma within 4 µm upstream: mean p {mean(up)} Pa, downstream: {mean(down)} Pa")
+def main():
+    path = sys.argv[1]
+    given = [float(a) for a in sys.argv[2:5]]
+    tip, period, neck = given + [24.0, 24.0, 0.8][len(given):]
+    phase, pressure, x = read_frame(path)
+    cell_x = [xi + period if ph in (1, 2) and xi < period / 2 else xi for xi, ph in zip(x, phase)]
+    groups = cytoplasm_census(cell_x, pressure, phase, tip, neck)
+    print(f"{path}: {sum(len(g) for g in groups.values())} cytoplasm particles, tip at x = {tip} µm, neck ± {neck} µm")
+    for name, g in groups.items():
+        print(f"  {name:10s} {len(g):4d}  mean p {mean([p for _, p in g])} Pa")
+    mem = [cx for cx, ph in zip(cell_x, phase) if ph == 2]
+    lo, hi = min(mem), max(mem)
+    up = [p for xi, p, ph in zip(x, pressure, phase) if ph == 0 and lo - 4 <= xi < lo]
+    front = hi % period  # the cell's front as written (wrapped when it is past the tip)
+    down = [p for xi, p, ph in zip(x, pressure, phase) if ph == 0 and front < xi <= front + 4]
+    print(f"  membrane x in [{lo:.2f}, {hi:.2f}] µm; plasma within 4 µm upstream: mean p {mean(up)} Pa, downstream: {mean(down)} Pa")
+
+
+if __name__ == "__main__":
+    main()
