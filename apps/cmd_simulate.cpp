@@ -13,7 +13,9 @@ Command register_simulate(CLI::App& app) {
       "simulate",
       "Run the cell through the funnel at one pressure drop --dp-pa [Pa] until it passes (whole cell downstream of "
       "the tip), blocks (stopped inside the funnel) or t_max (undecided). Writes DIR/trajectory.csv (t [s], centre "
-      "[µm], velocity [m/s], area/volume error, max strain), VTK frames and a summary JSON (SI units).");
+      "[µm], velocity [m/s], area/volume error, max strain, fluid crossings), DIR/crossings.csv (each fluid particle on the "
+      "wrong side of the membrane at a sample: id, phase, position [µm], depth past the membrane and gap to the wall "
+      "[µm]), VTK frames and a summary JSON (SI units).");
   auto scene = std::make_shared<Scene>();
   auto run = std::make_shared<RunOptions>();
   auto json_path = std::make_shared<std::string>();
@@ -22,7 +24,7 @@ Command register_simulate(CLI::App& app) {
   add_scene_options(sub, scene);
   add_run_options(sub, *run);
   add_json_option(sub, *json_path);
-  sub->add_option("--out", *out_dir, "output directory (trajectory.csv, VTK frames)");
+  sub->add_option("--out", *out_dir, "output directory (trajectory.csv, crossings.csv, VTK frames)");
   sub->add_option("--vtk-every", *vtk_every, "write a VTK frame every N samples (0: none)")->check(CLI::Range(0, 1000000));
   return {sub, [=]() {
             validate_scene(*scene);

@@ -1,7 +1,10 @@
 #include "solver/coupling/crossing_counter.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
+
+#include "solver/common/point_triangle.hpp"
 
 namespace pcrit {
 
@@ -17,48 +20,72 @@ double winding_number(const MembraneMesh& mesh, const Vec3List& x, const Vec3& p
   return omega / (4.0 * M_PI);
 }
 
-std::size_t count_crossings(const MembraneMesh& mesh, const Vec3List& x, const sph::Particles& p, double length_m) {
-  const std::size_t nv = x.size();
+namespace {
+// Calls on_crossing(i, q) for each wrong-side particle i, q its position at the image nearest the
+// cell. Every particle inside the cell's bounding box is judged by the winding number itself: a
+// cheaper pre-test (the side of the nearest vertex's tangent plane) misses particles within about
+// an edge times the surface's turn per edge of the membrane, on either side, which is where the
+// particles that cross sit.
+template <class OnCrossing>
+void scan_crossings(const MembraneMesh& mesh, const Vec3List& x, const sph::Particles& p, double length_m,
+                    OnCrossing&& on_crossing) {
   Vec3 lo = x[0], hi = x[0], centre = Vec3::Zero();
   for (const auto& q : x) {
     lo = lo.cwiseMin(q);
     hi = hi.cwiseMax(q);
     centre += q;
   }
-  centre /= static_cast<double>(nv);
-  // Area-weighted vertex normals (outward).
-  Vec3List normal(nv, Vec3::Zero());
-  for (const auto& t : mesh.triangles) {
-    const Vec3 n = (x[t[1]] - x[t[0]]).cross(x[t[2]] - x[t[0]]);
-    for (int v : t) normal[v] += n;
-  }
-  std::size_t crossings = 0;
+  centre /= static_cast<double>(x.size());
+  auto image = [&](std::size_t i) {
+    Vec3 q = p.position(i);
+    q.x() += length_m * std::nearbyint((centre.x() - q.x()) / length_m);
+    return q;
+  };
+  std::vector<std::size_t> in_box;
   for (std::size_t i = 0; i < p.size(); ++i) {
     const sph::Phase ph = p.phase[i];
     if (ph != sph::Phase::Plasma && ph != sph::Phase::Cytoplasm) continue;
-    Vec3 q = p.position(i);
-    q.x() += length_m * std::nearbyint((centre.x() - q.x()) / length_m);
-    const bool in_box = (q.array() >= lo.array()).all() && (q.array() <= hi.array()).all();
-    if (!in_box) {
-      if (ph == sph::Phase::Cytoplasm) ++crossings;  // outside the cell's bounding box: outside
-      continue;
-    }
-    double best = std::numeric_limits<double>::max();
-    std::size_t k_best = 0;
-    for (std::size_t k = 0; k < nv; ++k) {
-      const double d2 = (q - x[k]).squaredNorm();
-      if (d2 < best) {
-        best = d2;
-        k_best = k;
-      }
-    }
-    const bool outside_local = (q - x[k_best]).dot(normal[k_best]) > 0;
-    const bool suspicious = (ph == sph::Phase::Cytoplasm) == outside_local;
-    if (!suspicious) continue;
-    const bool inside = winding_number(mesh, x, q) > 0.5;
-    if ((ph == sph::Phase::Cytoplasm) != inside) ++crossings;
+    const Vec3 q = image(i);
+    if ((q.array() >= lo.array()).all() && (q.array() <= hi.array()).all())
+      in_box.push_back(i);
+    else if (ph == sph::Phase::Cytoplasm)
+      on_crossing(i, q);  // outside the cell's bounding box: outside
   }
-  return crossings;
+  std::vector<char> wrong(in_box.size(), 0);
+  const long n = static_cast<long>(in_box.size());
+#pragma omp parallel for schedule(static)
+  for (long k = 0; k < n; ++k) {
+    const std::size_t i = in_box[k];
+    const bool inside = winding_number(mesh, x, image(i)) > 0.5;
+    wrong[k] = (p.phase[i] == sph::Phase::Cytoplasm) != inside;
+  }
+  for (long k = 0; k < n; ++k)
+    if (wrong[k]) on_crossing(in_box[k], image(in_box[k]));
+}
+}  // namespace
+
+std::vector<Crossing> find_crossings(const MembraneMesh& mesh, const Vec3List& x, const sph::Particles& p,
+                                     const Funnel& funnel) {
+  std::vector<Crossing> out;
+  scan_crossings(mesh, x, p, funnel.length_m(), [&](std::size_t i, const Vec3& q) {
+    Crossing c;
+    c.id = p.id[i];
+    c.phase = p.phase[i];
+    c.position_m = q;
+    double d2 = std::numeric_limits<double>::max();
+    for (const auto& t : mesh.triangles)
+      d2 = std::min(d2, (q - closest_point_on_triangle(q, x[t[0]], x[t[1]], x[t[2]]).point).squaredNorm());
+    c.depth_m = std::sqrt(d2);
+    c.wall_gap_m = -funnel.sdf(q);
+    out.push_back(c);
+  });
+  return out;
+}
+
+std::size_t count_crossings(const MembraneMesh& mesh, const Vec3List& x, const sph::Particles& p, double length_m) {
+  std::size_t n = 0;
+  scan_crossings(mesh, x, p, length_m, [&](std::size_t, const Vec3&) { ++n; });
+  return n;
 }
 
 }  // namespace pcrit

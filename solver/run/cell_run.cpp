@@ -8,7 +8,6 @@
 
 #include "solver/common/errors.hpp"
 #include "solver/common/interrupt.hpp"
-#include "solver/coupling/crossing_counter.hpp"
 #include "solver/coupling/membrane_substepper.hpp"
 #include "solver/run/outcome_detector.hpp"
 #include "solver/run/progress.hpp"
@@ -71,6 +70,7 @@ nlohmann::json RunSummary::to_json() const {
           {"dt_limit", dt_limit},
           {"membrane_substeps", membrane_substeps},
           {"fluid_crossings", fluid_crossings},
+          {"max_crossing_depth_m", max_crossing_depth_m},
           {"max_area_error", max_area_error},
           {"max_volume_error", max_volume_error},
           {"max_strain", max_strain},
@@ -234,11 +234,12 @@ RunSummary CellRun::run(double t_max_factor, RunObserver* observer, double progr
     s.velocity_m_per_s /= static_cast<double>(nv);
     s.errors = check_guards(step, opt_.guards, sys.funnel, sys.spacing_m, fluid.particles(), model, sys.x_m, sys.v_m,
                             true);
-    s.crossings = count_crossings(model.mesh(), sys.x_m, fluid.particles(), L);
+    s.crossings = find_crossings(model.mesh(), sys.x_m, fluid.particles(), sys.funnel);
     sum.max_area_error = std::max(sum.max_area_error, std::abs(s.errors.area_error));
     sum.max_volume_error = std::max(sum.max_volume_error, std::abs(s.errors.volume_error));
     sum.max_strain = std::max(sum.max_strain, s.errors.max_strain);
-    sum.fluid_crossings = std::max(sum.fluid_crossings, s.crossings);
+    sum.fluid_crossings = std::max(sum.fluid_crossings, s.crossings.size());
+    for (const Crossing& c : s.crossings) sum.max_crossing_depth_m = std::max(sum.max_crossing_depth_m, c.depth_m);
     sum.trajectory.push_back(s);
     if (observer) observer->on_sample(s, sys, step);
     const Outcome o = detector.record(t, s.centre_m.x(), s.x_min_m, s.x_max_m);

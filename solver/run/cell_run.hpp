@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "solver/coupling/cell_in_funnel.hpp"
+#include "solver/coupling/crossing_counter.hpp"
 #include "solver/critical/outcome.hpp"
 #include "solver/run/stability_guards.hpp"
 #include "solver/scene/scene.hpp"
@@ -58,7 +59,7 @@ struct TrajectorySample {
   Vec3 velocity_m_per_s = Vec3::Zero();
   double x_min_m = 0, x_max_m = 0;
   MembraneErrors errors;
-  std::size_t crossings = 0;
+  std::vector<Crossing> crossings;  // fluid particles on the wrong side of the membrane
 };
 
 struct RunSummary {
@@ -74,6 +75,7 @@ struct RunSummary {
   std::string dt_limit;      // criterion that set it most often
   int membrane_substeps = 0; // largest number of sub-steps per fluid step
   std::size_t fluid_crossings = 0;  // largest count seen at any sample
+  double max_crossing_depth_m = 0;  // deepest of them past the membrane at any sample
   double max_area_error = 0, max_volume_error = 0, max_strain = 0;
   std::size_t plasma = 0, cytoplasm = 0, membrane = 0, walls = 0;
   double wall_range_m = 0, wall_stiffness_n_per_m = 0;

@@ -18,6 +18,9 @@ RunOutputWriter::RunOutputWriter(std::string dir, int vtk_every) : dir_(std::mov
   csv_ << "t_s,x_c_um,y_c_um,z_c_um,u_c_m_per_s,v_c_m_per_s,w_c_m_per_s,x_min_um,x_max_um,area_error,volume_error,"
           "max_strain,fluid_crossings\n"
        << std::setprecision(9);
+  crossings_csv_.open(dir_ + "/crossings.csv");
+  if (!crossings_csv_) throw InputError("--out '" + dir_ + "': cannot write crossings.csv");
+  crossings_csv_ << "t_s,particle_id,phase,x_um,y_um,z_um,depth_um,wall_gap_um\n" << std::setprecision(9);
 }
 
 void RunOutputWriter::on_start(const CellInFunnel&) {}
@@ -27,7 +30,11 @@ void RunOutputWriter::on_sample(const TrajectorySample& s, const CellInFunnel& s
   csv_ << s.t_s << ',' << s.centre_m.x() * um << ',' << s.centre_m.y() * um << ',' << s.centre_m.z() * um << ','
        << s.velocity_m_per_s.x() << ',' << s.velocity_m_per_s.y() << ',' << s.velocity_m_per_s.z() << ','
        << s.x_min_m * um << ',' << s.x_max_m * um << ',' << s.errors.area_error << ',' << s.errors.volume_error << ','
-       << s.errors.max_strain << ',' << s.crossings << '\n';
+       << s.errors.max_strain << ',' << s.crossings.size() << '\n';
+  for (const Crossing& c : s.crossings)
+    crossings_csv_ << s.t_s << ',' << c.id << ',' << (c.phase == sph::Phase::Plasma ? "plasma" : "cytoplasm") << ','
+                   << c.position_m.x() * um << ',' << c.position_m.y() * um << ',' << c.position_m.z() * um << ','
+                   << c.depth_m * um << ',' << c.wall_gap_m * um << '\n';
   if (vtk_every_ > 0 && samples_ % vtk_every_ == 0) write_frame(sys, s.t_s);
   ++samples_;
 }
@@ -69,6 +76,7 @@ void RunOutputWriter::write_frame(const CellInFunnel& sys, double t) {
 void RunOutputWriter::on_finish(const RunSummary& summary, const CellInFunnel& sys) {
   if (vtk_every_ > 0) write_frame(sys, summary.t_sim_s);
   csv_.flush();
+  crossings_csv_.flush();
 }
 
 }  // namespace pcrit

@@ -1,5 +1,6 @@
 #pragma once
-// Files of one run in a directory: trajectory.csv (one row per sample) and, every N-th
+// Files of one run in a directory: trajectory.csv (one row per sample), crossings.csv (one row
+// per fluid particle on the wrong side of the membrane at a sample) and, every N-th
 // sample, VTK frames of the membrane (surface) and of the particles, listed in two .pvd
 // collections that ParaView plays (membrane.pvd, particles.pvd).
 #include <fstream>
@@ -24,7 +25,7 @@ class RunOutputWriter : public RunObserver {
   std::string dir_;
   int vtk_every_;
   long samples_ = 0;
-  std::ofstream csv_;
+  std::ofstream csv_, crossings_csv_;
   std::vector<std::pair<double, std::string>> membrane_frames_, particle_frames_;
 };
 

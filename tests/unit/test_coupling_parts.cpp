@@ -87,6 +87,46 @@ TEST(WindingNumber, InsideAndOutside) {
   EXPECT_NEAR(winding_number(c.mesh, c.x, centre + Vec3(5e-6, 0, 0)), 0.0, 1e-6);    // beyond the rim
 }
 
+TEST(Crossings, EachWrongSideParticleWithItsDepthAndWallGap) {
+  // Two particles on the wrong side, each δ past the middle of a face of the rim, one of them
+  // stored one period downstream; two on their own side. find_crossings names exactly the two,
+  // at the image nearest the cell, with depth δ (the face's centroid is the nearest membrane point)
+  // and the wall gap of the chamber at x = 6 µm: min(T/2 − |z|, W/2 − |y|).
+  Cell c(4);
+  const double delta = 0.02e-6, L = c.funnel.length_m();
+  // The face whose centroid lies farthest out along +x and along −y: on the rim, away from the dimple.
+  auto face_point = [&](const Vec3& dir, double offset) {
+    int best = 0;
+    for (std::size_t t = 0; t < c.mesh.triangles.size(); ++t) {
+      const auto& a = c.mesh.triangles[t], &b = c.mesh.triangles[best];
+      if ((c.x[a[0]] + c.x[a[1]] + c.x[a[2]]).dot(dir) > (c.x[b[0]] + c.x[b[1]] + c.x[b[2]]).dot(dir)) best = t;
+    }
+    const auto& t = c.mesh.triangles[best];
+    const Vec3 n = (c.x[t[1]] - c.x[t[0]]).cross(c.x[t[2]] - c.x[t[0]]).normalized();  // outward
+    return Vec3((c.x[t[0]] + c.x[t[1]] + c.x[t[2]]) / 3.0 + offset * n);
+  };
+  const Vec3 plasma_in = face_point(Vec3(1, 0, 0), -delta), cyto_out = face_point(Vec3(0, -1, 0), delta);
+  sph::Particles p;
+  p.add(plasma_in, Vec3::Zero(), 1e-15, 1000, 1e-3, sph::Phase::Plasma);
+  p.add(cyto_out + Vec3(L, 0, 0), Vec3::Zero(), 1e-15, 1000, 1e-3, sph::Phase::Cytoplasm);
+  p.add(face_point(Vec3(1, 0, 0), delta), Vec3::Zero(), 1e-15, 1000, 1e-3, sph::Phase::Plasma);
+  p.add(Vec3(6e-6 + 2.5e-6, 0, 0), Vec3::Zero(), 1e-15, 1000, 1e-3, sph::Phase::Cytoplasm);
+  const std::vector<Crossing> found = find_crossings(c.mesh, c.x, p, c.funnel);
+  ASSERT_EQ(found.size(), 2u);
+  EXPECT_EQ(count_crossings(c.mesh, c.x, p, L), 2u);
+  const Vec3 where[2] = {plasma_in, cyto_out};
+  const sph::Phase phase[2] = {sph::Phase::Plasma, sph::Phase::Cytoplasm};
+  const double half_t = 0.5 * c.funnel.thickness_m(), half_w = 0.5 * c.funnel.chamber_width_m();
+  for (int k = 0; k < 2; ++k) {
+    EXPECT_EQ(found[k].id, static_cast<std::uint32_t>(k));
+    EXPECT_EQ(found[k].phase, phase[k]);
+    EXPECT_NEAR((found[k].position_m - where[k]).norm(), 0.0, 1e-15);
+    EXPECT_NEAR(found[k].depth_m / delta, 1.0, 1e-9);
+    const double gap = std::min(half_t - std::abs(where[k].z()), half_w - std::abs(where[k].y()));
+    EXPECT_NEAR(found[k].wall_gap_m, gap, 1e-12);
+  }
+}
+
 // A tetrahedral "cell" (4 membrane particles) in a periodic box and one fluid particle near
 // the face (0, 1, 2), placed by its signed offset along the face normal from the face centre.
 struct BarrierBox {

@@ -1,5 +1,6 @@
 // The files of one run (solver/run/run_output): a particle frame draws the cell where its
-// membrane is, also when the cell straddles the end of the periodic funnel unit.
+// membrane is, also when the cell straddles the end of the periodic funnel unit; each fluid
+// particle on the wrong side of the membrane at a sample is one row of crossings.csv.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -67,6 +68,38 @@ TEST(RunOutput, ACellAcrossThePeriodsEndIsWrittenInOnePieceWhereItsMembraneIs) {
   }
   EXPECT_EQ(cell, sys->cytoplasm + sys->x_m.size());
   EXPECT_EQ(plasma, sys->plasma);
+}
+
+TEST(RunOutput, EachCrossingIsARowOfCrossingsCsvAndItsCountGoesToTheTrajectory) {
+  Scene s;
+  s.d_over_r0 = 0.3;
+  auto sys = build_cell_in_funnel(s, CouplingOptions{});
+  const std::string dir = testing::TempDir() + "run_output_crossings";
+  {
+    RunOutputWriter writer(dir, 0);
+    TrajectorySample a, b;
+    a.t_s = 0.25;
+    b.t_s = 0.5;
+    b.crossings = {{7, sph::Phase::Plasma, Vec3(23.5e-6, -1.25e-6, 0.5e-6), 0.04e-6, 0.08e-6},
+                   {9, sph::Phase::Cytoplasm, Vec3(25e-6, 0.0, 0.0), 1.5e-6, 1.2e-6}};
+    writer.on_sample(a, *sys, 10);
+    writer.on_sample(b, *sys, 20);
+    RunSummary sum;
+    writer.on_finish(sum, *sys);
+  }
+  std::ifstream in(dir + "/crossings.csv");
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  ASSERT_EQ(lines.size(), 3u);
+  EXPECT_EQ(lines[0], "t_s,particle_id,phase,x_um,y_um,z_um,depth_um,wall_gap_um");
+  EXPECT_EQ(lines[1], "0.5,7,plasma,23.5,-1.25,0.5,0.04,0.08");
+  EXPECT_EQ(lines[2], "0.5,9,cytoplasm,25,0,0,1.5,1.2");
+  std::ifstream traj(dir + "/trajectory.csv");
+  std::vector<std::string> rows;
+  for (std::string line; std::getline(traj, line);) rows.push_back(line);
+  ASSERT_EQ(rows.size(), 3u);
+  EXPECT_EQ(rows[1].substr(rows[1].rfind(',') + 1), "0");
+  EXPECT_EQ(rows[2].substr(rows[2].rfind(',') + 1), "2");
 }
 
 }  // namespace
