@@ -7,12 +7,15 @@ crossings.csv has one row per fluid particle on the wrong side of the membrane a
 inside, cytoplasm outside), with its depth past the membrane (distance to the nearest triangle) and
 its gap to the nearest wall. Per particle this prints the samples it was on the wrong side, its
 deepest point and its wall gaps, and calls it
-  film: its wall gap stayed below the range of the fluid–wall safety spring (0.3 d by default,
-        run_options.coupling.fluid_wall_range_over_d · d): a plasma particle in the film between a
-        membrane pressed on the wall (its vertices held ≈ r_c = 0.1 µm off) and the wall, pushed
-        off the wall by that spring, through the membrane lying inside its range;
-  bulk: anywhere else at some sample (slipped between vertices into or out of the cell).
-Then the largest number on the wrong side at one sample, all and bulk only.
+  held:    it stayed within the range of the fluid–membrane barrier (0.3 d by default,
+           run_options.coupling.barrier_range_over_d · d), which pushes a wrong-side particle back
+           through the membrane: a particle at the membrane, a small fraction of a spacing past the
+           piecewise-flat surface;
+  escaped: deeper than that at some sample, where nothing pushes it back (it slipped between the
+           vertices into or out of the cell);
+and "at a wall" when its wall gap stayed below the fluid–wall spring's range (0.3 d by default): a
+plasma particle in the film between a membrane pressed on the wall and that wall.
+Then the largest number on the wrong side at one sample, all and escaped only.
 """
 import csv
 import json
@@ -26,29 +29,33 @@ def report(d):
         summary = json.load(f)
     scene = summary["scene"]
     d_um = scene["d-over-r0"] * scene["r0-um"]
-    film_um = summary["run_options"]["coupling"]["fluid_wall_range_over_d"] * d_um
-    rows = list(csv.DictReader(open(os.path.join(d, "crossings.csv"))))
+    coupling = summary["run_options"]["coupling"]
+    barrier_um = coupling["barrier_range_over_d"] * d_um
+    film_um = coupling["fluid_wall_range_over_d"] * d_um
+    rows = [r for r in csv.DictReader(open(os.path.join(d, "crossings.csv"))) if r["wall_gap_um"]]  # a run still going may end mid-row
     by_id, by_t = defaultdict(list), defaultdict(list)
     for r in rows:
         by_id[r["particle_id"]].append(r)
         by_t[r["t_s"]].append(r)
     print(f"{d}: {summary['outcome']} at {summary['t_sim_s']:.4f} s, dp {summary['dp_pa']} Pa, "
-          f"d {d_um:.3f} um, film: wall gap < {film_um:.3f} um; {len(by_id)} particle(s) on the wrong side at some sample")
-    bulk_ids = set()
+          f"d {d_um:.3f} um, barrier range {barrier_um:.3f} um, fluid-wall range {film_um:.3f} um; {len(by_id)} particle(s) on the wrong side at some sample")
+    escaped_ids = set()
     for pid, rs in sorted(by_id.items(), key=lambda kv: float(kv[1][0]["t_s"])):
         depth = [float(r["depth_um"]) for r in rs]
         gap = [float(r["wall_gap_um"]) for r in rs]
-        kind = "film" if max(gap) < film_um else "bulk"
-        if kind == "bulk":
-            bulk_ids.add(pid)
+        kind = "held" if max(depth) < barrier_um else "escaped"
+        if kind == "escaped":
+            escaped_ids.add(pid)
+        if max(gap) < film_um:
+            kind += ", at a wall"
         first = rs[0]
-        print(f"  id {pid:>5} {first['phase']:<9} {kind}: {len(rs):5d} samples, t {float(first['t_s']):.4f}-"
+        print(f"  id {pid:>5} {first['phase']:<9} {kind + ':':<17} {len(rs):5d} samples, t {float(first['t_s']):.4f}-"
               f"{float(rs[-1]['t_s']):.4f} s, first at x,y,z ({float(first['x_um']):.2f}, {float(first['y_um']):.2f}, "
               f"{float(first['z_um']):.2f}) um, depth <= {max(depth):.3f} um, wall gap {min(gap):.3f}-{max(gap):.3f} um")
     most = max((len(v) for v in by_t.values()), default=0)
-    most_bulk = max((sum(r["particle_id"] in bulk_ids for r in v) for v in by_t.values()), default=0)
+    most_escaped = max((sum(r["particle_id"] in escaped_ids for r in v) for v in by_t.values()), default=0)
     print(f"  largest count at one sample: {most} (run's fluid_crossings {summary['fluid_crossings']}); "
-          f"of bulk particles: {most_bulk}")
+          f"of escaped particles: {most_escaped}")
 
 
 if __name__ == "__main__":

@@ -70,7 +70,9 @@ nlohmann::json RunSummary::to_json() const {
           {"dt_limit", dt_limit},
           {"membrane_substeps", membrane_substeps},
           {"fluid_crossings", fluid_crossings},
+          {"fluid_crossings_deep", fluid_crossings_deep},
           {"max_crossing_depth_m", max_crossing_depth_m},
+          {"barrier_range_m", barrier_range_m},
           {"max_area_error", max_area_error},
           {"max_volume_error", max_volume_error},
           {"max_strain", max_strain},
@@ -198,6 +200,7 @@ RunSummary CellRun::run(double t_max_factor, RunObserver* observer, double progr
     s0.membrane = nv;
     s0.walls = sys.walls;
     s0.wall_range_m = sys.wall.range_m;
+    s0.barrier_range_m = sys.barrier.range_m;
     s0.wall_stiffness_n_per_m = sys.wall.stiffness_n_per_m;
     if (observer) observer->on_start(sys);
   }
@@ -239,7 +242,12 @@ RunSummary CellRun::run(double t_max_factor, RunObserver* observer, double progr
     sum.max_volume_error = std::max(sum.max_volume_error, std::abs(s.errors.volume_error));
     sum.max_strain = std::max(sum.max_strain, s.errors.max_strain);
     sum.fluid_crossings = std::max(sum.fluid_crossings, s.crossings.size());
-    for (const Crossing& c : s.crossings) sum.max_crossing_depth_m = std::max(sum.max_crossing_depth_m, c.depth_m);
+    std::size_t deep = 0;
+    for (const Crossing& c : s.crossings) {
+      sum.max_crossing_depth_m = std::max(sum.max_crossing_depth_m, c.depth_m);
+      deep += c.depth_m > sys.barrier.range_m;
+    }
+    sum.fluid_crossings_deep = std::max(sum.fluid_crossings_deep, deep);
     sum.trajectory.push_back(s);
     if (observer) observer->on_sample(s, sys, step);
     const Outcome o = detector.record(t, s.centre_m.x(), s.x_min_m, s.x_max_m);

@@ -75,7 +75,11 @@ struct RunSummary {
   std::string dt_limit;      // criterion that set it most often
   int membrane_substeps = 0; // largest number of sub-steps per fluid step
   std::size_t fluid_crossings = 0;  // largest count seen at any sample
-  double max_crossing_depth_m = 0;  // deepest of them past the membrane at any sample
+  // Of them, the largest count at any sample deeper past the membrane than the fluid–membrane
+  // barrier's range, where nothing pushes them back (docs/model.md); and the deepest at any sample.
+  std::size_t fluid_crossings_deep = 0;
+  double max_crossing_depth_m = 0;
+  double barrier_range_m = 0;
   double max_area_error = 0, max_volume_error = 0, max_strain = 0;
   std::size_t plasma = 0, cytoplasm = 0, membrane = 0, walls = 0;
   double wall_range_m = 0, wall_stiffness_n_per_m = 0;
