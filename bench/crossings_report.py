@@ -1,7 +1,10 @@
 #!/usr/bin/env python3
 """Who crossed the membrane in a finished run, and where (crossings.csv of `pcrit simulate`).
 
-    python3 bench/crossings_report.py RUN_DIR [RUN_DIR ...]
+    python3 bench/crossings_report.py RUN [RUN ...]
+
+RUN is a run folder (crossings.csv, summary.json) or, as docs/data keeps runs, NAME.csv with
+NAME.json and NAME_crossings.csv beside it.
 
 crossings.csv has one row per fluid particle on the wrong side of the membrane at a sample (plasma
 inside, cytoplasm outside), with its depth past the membrane (distance to the nearest triangle) and
@@ -24,15 +27,23 @@ import sys
 from collections import defaultdict
 
 
+def crossing_paths(d):
+    """(crossings.csv, summary.json) of a run folder, or (NAME_crossings.csv, NAME.json) for NAME.csv."""
+    if d.endswith(".csv"):
+        return d[:-4] + "_crossings.csv", d[:-4] + ".json"
+    return os.path.join(d, "crossings.csv"), os.path.join(d, "summary.json")
+
+
 def report(d):
-    with open(os.path.join(d, "summary.json")) as f:
+    crossings_path, summary_path = crossing_paths(d)
+    with open(summary_path) as f:
         summary = json.load(f)
     scene = summary["scene"]
     d_um = scene["d-over-r0"] * scene["r0-um"]
     coupling = summary["run_options"]["coupling"]
     barrier_um = coupling["barrier_range_over_d"] * d_um
     film_um = coupling["fluid_wall_range_over_d"] * d_um
-    rows = [r for r in csv.DictReader(open(os.path.join(d, "crossings.csv"))) if r["wall_gap_um"]]  # a run still going may end mid-row
+    rows = [r for r in csv.DictReader(open(crossings_path)) if r["wall_gap_um"]]  # a run still going may end mid-row
     by_id, by_t = defaultdict(list), defaultdict(list)
     for r in rows:
         by_id[r["particle_id"]].append(r)
