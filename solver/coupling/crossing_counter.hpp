@@ -18,10 +18,9 @@ namespace pcrit {
 double winding_number(const MembraneMesh& mesh, const Vec3List& x, const Vec3& p);
 
 // One fluid particle on the wrong side, with where it sits: how far past the membrane (distance
-// to the nearest triangle) and how far from the nearest wall (−sdf; side and z walls alike). A
-// particle caught in the film between a membrane pressed on a wall and that wall shows a depth far
-// below the spacing and a wall gap below the repulsion ranges; one that slipped between vertices
-// into the bulk does not.
+// to the nearest triangle) and how far from the nearest wall (−sdf; side and z walls alike). One
+// within the fluid–membrane barrier's range sits at the membrane and is pushed back (unless a wall
+// holds it in the film between membrane and wall); one deeper has left or entered the cell.
 struct Crossing {
   std::uint32_t id = 0;  // the particle's stable SPH id
   sph::Phase phase = sph::Phase::Plasma;
