@@ -43,13 +43,14 @@ def report(d):
     coupling = summary["run_options"]["coupling"]
     barrier_um = coupling["barrier_range_over_d"] * d_um
     film_um = coupling["fluid_wall_range_over_d"] * d_um
-    rows = [r for r in csv.DictReader(open(crossings_path)) if r["wall_gap_um"]]  # a run still going may end mid-row
+    rows = list(csv.DictReader(open(crossings_path)))
     by_id, by_t = defaultdict(list), defaultdict(list)
     for r in rows:
         by_id[r["particle_id"]].append(r)
         by_t[r["t_s"]].append(r)
-    print(f"{d}: {summary['outcome']} at {summary['t_sim_s']:.4f} s, dp {summary['dp_pa']} Pa, "
-          f"d {d_um:.3f} um, barrier range {barrier_um:.3f} um, fluid-wall range {film_um:.3f} um; {len(by_id)} particle(s) on the wrong side at some sample")
+    print(f"{d}: {summary['outcome']} at {summary['t_sim_s']:.4f} s, dp {summary['dp_pa']} Pa, d {d_um:.3f} um, "
+          f"barrier range {barrier_um:.3f} um, fluid-wall range {film_um:.3f} um; "
+          f"{len(by_id)} particle(s) on the wrong side at some sample")
     escaped_ids = set()
     for pid, rs in sorted(by_id.items(), key=lambda kv: float(kv[1][0]["t_s"])):
         depth = [float(r["depth_um"]) for r in rs]
