@@ -26,16 +26,14 @@ import os
 import sys
 from collections import defaultdict
 
-
-def crossing_paths(d):
-    """(crossings.csv, summary.json) of a run folder, or (NAME_crossings.csv, NAME.json) for NAME.csv."""
-    if d.endswith(".csv"):
-        return d[:-4] + "_crossings.csv", d[:-4] + ".json"
-    return os.path.join(d, "crossings.csv"), os.path.join(d, "summary.json")
+from block_verdict_replay import run_paths
 
 
 def report(d):
-    crossings_path, summary_path = crossing_paths(d)
+    trajectory_path, summary_path = run_paths(d)
+    # crossings.csv beside trajectory.csv in a run folder; NAME_crossings.csv beside docs/data's NAME.csv.
+    crossings_path = (d[:-4] + "_crossings.csv" if d.endswith(".csv")
+                      else os.path.join(os.path.dirname(trajectory_path), "crossings.csv"))
     with open(summary_path) as f:
         summary = json.load(f)
     scene = summary["scene"]

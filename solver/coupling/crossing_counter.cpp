@@ -36,31 +36,29 @@ void scan_crossings(const MembraneMesh& mesh, const Vec3List& x, const sph::Part
     centre += q;
   }
   centre /= static_cast<double>(x.size());
-  auto image = [&](std::size_t i) {
-    Vec3 q = p.position(i);
-    q.x() += length_m * std::nearbyint((centre.x() - q.x()) / length_m);
-    return q;
-  };
   std::vector<std::size_t> in_box;
+  Vec3List in_box_q;
   for (std::size_t i = 0; i < p.size(); ++i) {
     const sph::Phase ph = p.phase[i];
     if (ph != sph::Phase::Plasma && ph != sph::Phase::Cytoplasm) continue;
-    const Vec3 q = image(i);
-    if ((q.array() >= lo.array()).all() && (q.array() <= hi.array()).all())
+    Vec3 q = p.position(i);
+    q.x() += length_m * std::nearbyint((centre.x() - q.x()) / length_m);
+    if ((q.array() >= lo.array()).all() && (q.array() <= hi.array()).all()) {
       in_box.push_back(i);
-    else if (ph == sph::Phase::Cytoplasm)
+      in_box_q.push_back(q);
+    } else if (ph == sph::Phase::Cytoplasm) {
       on_crossing(i, q);  // outside the cell's bounding box: outside
+    }
   }
   std::vector<char> wrong(in_box.size(), 0);
   const long n = static_cast<long>(in_box.size());
 #pragma omp parallel for schedule(static)
   for (long k = 0; k < n; ++k) {
-    const std::size_t i = in_box[k];
-    const bool inside = winding_number(mesh, x, image(i)) > 0.5;
-    wrong[k] = (p.phase[i] == sph::Phase::Cytoplasm) != inside;
+    const bool inside = winding_number(mesh, x, in_box_q[k]) > 0.5;
+    wrong[k] = (p.phase[in_box[k]] == sph::Phase::Cytoplasm) != inside;
   }
   for (long k = 0; k < n; ++k)
-    if (wrong[k]) on_crossing(in_box[k], image(in_box[k]));
+    if (wrong[k]) on_crossing(in_box[k], in_box_q[k]);
 }
 }  // namespace
 
