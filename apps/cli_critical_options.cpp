@@ -17,7 +17,7 @@ void add_critical_options(CLI::App* sub, CriticalCliOptions& c) {
   sub->add_option("--tol", c.critical.bisection.rel_tol, "relative width of the final bracket (hi − lo)/mid [1]; with --method sph no finer than "
                   "≈ 0.07: single runs flip outcome within ± 3.6 % of ΔP_c (docs/model.md)")
       ->check(CLI::Range(1e-4, 0.5))->capture_default_str()->group(g);
-  auto* guess = sub->add_option("--dp-guess-pa", c.dp_guess_pa, "first pressure tried [Pa] (default: 3.56 G_s/R0, DESIGN §3)")
+  auto* guess = sub->add_option("--dp-guess-pa", c.dp_guess_pa, "first pressure tried [Pa] (default: 3.56 G_s/R0: ΔP_c = (G_s/R0) F, F = 3.56 at the paper's point)")
       ->check(CLI::Range(1e-3, 1e4))->group(g);
   auto* table = sub->add_option("--dp-guess-table", c.dp_guess_table,
                                 "first pressure tried: --dp-guess-scale × this surrogate table's ΔP_c at each scene "

@@ -1,4 +1,4 @@
-// pcrit design: the (T, w) that best separates healthy from stiffened cells (DESIGN §6), with a
+// pcrit design: the (T, w) that best separates healthy from stiffened cells (docs/model.md, "Design"), with a
 // PNG map of the separation measure (defined in calibration/design.hpp).
 #include <algorithm>
 #include <chrono>

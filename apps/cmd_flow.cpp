@@ -12,7 +12,7 @@ namespace pcrit::cli {
 Command register_flow(CLI::App& app) {
   auto* sub = app.add_subcommand(
       "flow",
-      "Run the funnel of the scene without a cell to steady state (weakly compressible SPH, DESIGN §4) and report "
+      "Run the funnel of the scene without a cell to steady state (weakly compressible SPH; docs/model.md) and report "
       "the flow rate [m³/s] through several cross-sections, the peak velocity, Re, Ma and the time step.");
   auto scene = std::make_shared<Scene>();
   auto json_path = std::make_shared<std::string>();

@@ -13,7 +13,7 @@ namespace pcrit::cli {
 Command register_geometry(CLI::App& app) {
   auto* sub = app.add_subcommand(
       "geometry",
-      "Build the funnel of the scene (one periodic unit, DESIGN §2) and report its dimensions [µm], fluid volume "
+      "Build the funnel of the scene (one periodic unit, paper Fig. 3) and report its dimensions [µm], fluid volume "
       "[µm³] and particle counts by kind; optionally write the particles as VTK for ParaView.");
   auto scene = std::make_shared<Scene>();
   auto json_path = std::make_shared<std::string>();

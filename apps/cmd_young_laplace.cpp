@@ -1,4 +1,4 @@
-// pcrit young-laplace: the Young–Laplace baseline (paper Eq. 1, DESIGN §6): predict ΔP_c from a
+// pcrit young-laplace: the Young–Laplace baseline (Ma et al., paper Eq. (1)): predict ΔP_c from a
 // cortical tension, or fit T_c per group of a measured-data file with a 95 % interval.
 #include <chrono>
 #include <cstdio>

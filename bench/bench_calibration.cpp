@@ -1,5 +1,5 @@
-// Calibration speed: a 50-point surrogate fit (issue 7 target: under one second), and the
-// pieces it is made of. Data: the stand-in surrogate at G_s = 5.3 µN/m, κ = 2e-19 J, 5 % noise.
+// Google Benchmark of calibration speed: a 50-point surrogate fit and the pieces it is made of.
+// The target for the whole fit: under one second. Data: the stand-in surrogate at G_s = 5.3 µN/m, κ = 2e-19 J, 5 % noise.
 #include <benchmark/benchmark.h>
 
 #include <random>

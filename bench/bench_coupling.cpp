@@ -1,5 +1,5 @@
-// What the coupled run's per-step extras cost beside a fluid step, for the paper's cell in its
-// funnel as set up (d/R0 = arg/1000): the exact crossing count by the winding number of every
+// Google Benchmark of what the coupled run's per-step extras cost beside a fluid step.
+// For the paper's cell in its funnel as set up (d/R0 = arg/1000): the exact crossing count by the winding number of every
 // particle in the cell's box (crossing_counter, once per sample), the per-step count
 // (crossing_tracker, every step), and the fluid–membrane barrier (every step).
 // Run with OMP_NUM_THREADS=1; build with -DPCRIT_NATIVE=ON (build-native/).

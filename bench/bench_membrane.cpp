@@ -1,5 +1,5 @@
-// One evaluation of the membrane forces (Eqs. (2)–(6)) on the default mesh, d = 0.15 R0,
-// at a deformed state; the total and each term separately.
+// Google Benchmark of one evaluation of the membrane forces (Eqs. (2)–(6)), total and per term.
+// On the default mesh, d = 0.15 R0, at a deformed state.
 #include <benchmark/benchmark.h>
 
 #include <random>

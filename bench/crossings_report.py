@@ -65,7 +65,8 @@ def report(d):
     most = max((len(v) for v in by_t.values()), default=0)
     most_escaped = max((sum(r["particle_id"] in escaped_ids for r in v) for v in by_t.values()), default=0)
     print(f"  largest count at one sample: {most}; of escaped particles: {most_escaped}")
-    if "fluid_crossing_particles" in summary:  # runs since session 31 count at every step
+    if "fluid_crossing_particles" in summary:  # counted at every step (a summary without it: a run made before
+        # crossings were counted at every step, which has only the largest count at a sample)
         print(f"  at every step: largest count {summary['fluid_crossings']}, {summary['fluid_crossing_particles']} "
               f"particles in all ({len(by_id)} of them at a sample); {summary['crossing_check_mismatches']} of {summary['crossing_checks']} samples "
               f"differed from the winding number of every particle")

@@ -1,11 +1,11 @@
 #!/usr/bin/env bash
-# Paper Fig. 4: trajectories x_c(t) at the paper's ΔP = 6 Pa (passes in the paper) and 2.4 Pa
-# (blocks), T = 3 µm, w = 2.4 µm, plus membrane snapshots. The paper's ΔP is read as half this
-# model's (docs/model.md, "The paper's ΔP and this model's"), so the default pressures are 12 and
-# 4.8 Pa. Usage: bench/fig4.sh D_OVER_R0 [extra pcrit options]
+# Paper Fig. 4: the coupled run's centre trajectories x_c(t) and membrane snapshots at two pressures.
+# The paper's ΔP = 6 Pa (passes in the paper) and 2.4 Pa (blocks), T = 3 µm, w = 2.4 µm. The
+# paper's ΔP is read as half this model's (docs/model.md, "The paper's ΔP and this model's"), so
+# the default pressures are 12 and 4.8 Pa. Usage: bench/fig4.sh D_OVER_R0 [extra pcrit options]
 # DPS="16 6 2.4" picks the pressures [Pa] of this model (default "12 4.8"); RUN=0 only copies and plots the
-# runs already in build/fig4_d<D><TAG>/dp<P>/ (e.g. made by hand with other options); TAG=_s8
-# names the outputs fig4_d<D>_s8_*.
+# runs already in build/fig4_d<D><TAG>/dp<P>/ (e.g. made by hand with other options); TAG=_muin6
+# names the outputs fig4_d<D>_muin6_*.
 # Writes docs/data/fig4_d<D>_dp<P>.csv, docs/data/fig4_d<D>_dp<P>.json, docs/img/fig4_d<D>.png,
 # docs/img/fig4_snapshots_d<D>.png.
 set -euo pipefail

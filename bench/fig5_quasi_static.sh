@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
-# Paper Fig. 5 with the quasi-static membrane model: ΔP_c against w ∈ {1.8 … 3.0} µm for
-# T ∈ {3.0, 3.6} µm at G_s = 5 µN/m, κ = 2e-19 J. Usage: bench/fig5_quasi_static.sh [D_OVER_R0]
-# Resumable (SQLite in build/); PLOT_ONLY=1 redraws from the CSV; writes docs/data/fig5_quasi_static_d<D>.csv and docs/img/fig5_quasi_static_d<D>.png.
+# Paper Fig. 5 with the quasi-static membrane model: ΔP_c against the pore width w, as a CSV and a plot.
+# w ∈ {1.8 … 3.0} µm for T ∈ {3.0, 3.6} µm at G_s = 5 µN/m, κ = 2e-19 J.
+# Usage: bench/fig5_quasi_static.sh [D_OVER_R0]
+# Resumable (SQLite in build/); PLOT_ONLY=1 redraws from the CSV; writes
+# docs/data/fig5_quasi_static_d<D>.csv and docs/img/fig5_quasi_static_d<D>.png.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 d=${1:-0.15}

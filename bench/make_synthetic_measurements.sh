@@ -1,8 +1,7 @@
 #!/usr/bin/env bash
-# Makes data/measured/synthetic_example.csv: SYNTHETIC measured ΔP_c for the worked example in
-# docs/results.md, drawn from a surrogate table (default the stand-in,
-# data/surrogate/standin_synthetic.csv) at known moduli with 5 % Gaussian noise. Not
-# measurements: a test bed for `pcrit fit`.
+# Makes SYNTHETIC measured ΔP_c (default data/measured/synthetic_example.csv), a test bed for `pcrit fit`.
+# For the worked example in docs/results.md, drawn from a surrogate table (default the stand-in,
+# data/surrogate/standin_synthetic.csv) at known moduli with 5 % Gaussian noise. Not measurements.
 # Usage: [TABLE=… CELL_GROUPS="name:gs …" SOURCE=… T_RANGE="lo hi" W_RANGE="lo hi"] bench/make_synthetic_measurements.sh [build/pcrit] [out.csv]
 #   (T_RANGE, W_RANGE in µm, default the stand-in's 2.6 4.0 and 1.7 3.2; the coarse SPH table has w 2.4–3.2)
 #   TABLE may name several tables (space-separated), one model as `--table` repeated. A draw where the model
@@ -20,9 +19,9 @@ read -r W_LO W_HI <<< "${W_RANGE:-1.7 3.2}"
 N=25
 {
   echo "# SYNTHETIC example data (not measurements): surrogate $TABLE,"
-  echo "# kappa = 2e-19 J, groups name:G_s [N/m] $CELL_GROUPS (Suresh et al. 2005 as quoted in DESIGN §6),"
+  echo "# kappa = 2e-19 J, groups name:G_s [N/m] $CELL_GROUPS (healthy, ring and trophozoite moduli as quoted from Suresh et al. 2005),"
   echo "# T uniform in [$T_LO, $T_HI] um, w uniform in [$W_LO, $W_HI] um, sigma = 5 % of the true dp_c, Gaussian noise, awk srand(2026)."
-  echo "# made by: bench/make_synthetic_measurements.sh on $(date -u +%F)"
+  echo "# made by: bench/make_synthetic_measurements.sh"
   echo "t_um,w_um,dp_c_pa,sigma_pa,group,source"
   awk -v n=$N -v groups="$CELL_GROUPS" -v t0="$T_LO" -v t1="$T_HI" -v w0="$W_LO" -v w1="$W_HI" 'BEGIN { srand(2026); ng = split(groups, g, " ");
     for (k = 1; k <= ng; ++k) { split(g[k], p, ":");

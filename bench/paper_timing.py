@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Where a `pcrit simulate` cell is at the times the paper's Fig. 4 text names (session 29, docs/results.md).
+"""Where a `pcrit simulate` cell is at the times the paper's Fig. 4 text names (docs/results.md).
 
     python3 bench/paper_timing.py RUN [...]
 

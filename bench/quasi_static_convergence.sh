@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
-# Error against run time of the quasi-static ΔP_c at the paper's point (issue 6): d/R0 from
-# 0.3 down to 0.12 at two bisection tolerances, each tolerance in its own database so that no
-# run is served from the other's cache (wall times are real). Usage: bench/quasi_static_convergence.sh
+# Error against run time of the quasi-static ΔP_c at the paper's point (Wu et al. 2015), as a plot.
+# d/R0 from 0.3 down to 0.12 at two bisection tolerances, each tolerance in its own database so that
+# no run is served from the other's cache (wall times are real). Usage: bench/quasi_static_convergence.sh
 # Writes docs/data/quasi_static_convergence_tol<TOL>.csv and docs/img/quasi_static_error_vs_time.png.
 set -euo pipefail
 cd "$(dirname "$0")/.."

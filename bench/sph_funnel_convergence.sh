@@ -1,6 +1,7 @@
 #!/bin/sh
-# Funnel without a cell (paper scene, data/scenes/wu2015.toml): hydraulic resistance ΔP/Q and
-# section-flux spread against d/R0, and Q against ΔP (Stokes linearity). Every run goes
+# SPH convergence of the cell-free funnel: hydraulic resistance ΔP/Q against d/R0, and Q against ΔP.
+# The paper's scene (data/scenes/wu2015.toml): ΔP/Q and the section-flux spread against d/R0, and
+# Q against ΔP (Stokes linearity). Every run goes
 # WINDOWS averaging windows (5 h of particle travel each, see solver/sph/flow_runner.hpp);
 # reported: the last window (Q, sections) and the mean and spread of Q(t) over the last LAST
 # windows, since the packing, and with it Q, drifts for ≈ 0.1 s (docs/results.md). Writes

@@ -8,7 +8,7 @@ Also prints the fastest particle of the run against the typical peak (mean u_max
 first third of the run).
 
 Usage: python3 bench/sph_funnel_equal_time.py [history folder ...]
-       (default docs/data/sph_funnel_history docs/data/sph_funnel_history_session6; ΔP from the name)
+       (default docs/data/sph_funnel_history; ΔP from the name)
 """
 import csv
 import glob
@@ -46,4 +46,4 @@ def main(folders):
 
 
 if __name__ == "__main__":
-    main(sys.argv[1:] or ["docs/data/sph_funnel_history", "docs/data/sph_funnel_history_session6"])
+    main(sys.argv[1:] or ["docs/data/sph_funnel_history"])

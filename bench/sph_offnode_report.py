@@ -1,6 +1,7 @@
-# The surrogate's error at off-node SPH points (issue 7): each converged point of a sweep database
-# (bench/sph_table_offnode.sh) against the table's prediction there (`pcrit predict --model surrogate`).
-# The error is against the bisection's midpoint, so it is known to ± half the final bracket (≈ ± 5 % at tol 0.1).
+# Markdown table of the SPH surrogate's interpolation error at off-node coupled SPH points.
+# Each converged point of a sweep database (bench/sph_table_offnode.sh) against the table's prediction
+# there (`pcrit predict --model surrogate`). The error is against the bisection's midpoint, so it is
+# known to ± half the final bracket (≈ ± 5 % at tol 0.1).
 # Usage: python3 bench/sph_offnode_report.py data/sweeps/sph_d03_offnode.sqlite data/surrogate/sph_d03.csv [build/pcrit]
 import json, sqlite3, subprocess, sys
 db = sqlite3.connect(sys.argv[1])

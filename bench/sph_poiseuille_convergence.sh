@@ -1,6 +1,7 @@
 #!/bin/sh
-# Poiseuille convergence table (plane and 2:1 duct, linear and quadratic wall, 5/10/20 across,
-# and the duct from a disordered packing) from the slow tests' printed lines.
+# SPH Poiseuille convergence table and plot, from the slow tests' printed lines.
+# Plane and 2:1 duct, linear and quadratic wall, 5/10/20 across, and the duct from a disordered
+# packing.
 # Writes docs/sph_poiseuille_convergence.csv and docs/img/sph_poiseuille_convergence.png.
 # Usage: bench/sph_poiseuille_convergence.sh [build-dir]
 B=${1:-build}

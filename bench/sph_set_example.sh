@@ -1,12 +1,14 @@
 #!/usr/bin/env bash
-# The worked example on both coupled SPH tables as one model (issue 7; docs/results.md, session 23):
-# the d = 0.2 R0 narrow-pore column (w 1.7–2.0 µm) beside the d = 0.3 R0 table (w 2.4–3.2 µm), so that
-# the issue's whole box T 2.6–4.0 × w 1.7–3.2 µm is answered. SYNTHETIC data drawn from the set, the fits
-# with model error, the Young–Laplace comparison, a design over the whole box and iso-stiffness curves
-# across the seam. Each query is answered by one table, never a blend (docs/model.md, "Tables of
-# different resolution"); w 2.0–2.4 µm lies between the tables and is answered clamped, with a warning.
+# The calibration worked example on both coupled SPH tables as one model: fits, design, iso-stiffness.
+# The d = 0.2 R0 narrow-pore column (w 1.7–2.0 µm) beside the d = 0.3 R0 table (w 2.4–3.2 µm), so
+# that the whole box T 2.6–4.0 × w 1.7–3.2 µm is answered (docs/results.md). SYNTHETIC data drawn
+# from the set, the fits with model error, the Young–Laplace comparison, a design over the whole
+# box and iso-stiffness curves across the seam. Each query is answered by one table, never a blend
+# (docs/model.md, "Tables of different resolution"); w 2.0–2.4 µm lies between the tables and is
+# answered clamped, with a warning.
 # Usage: [OUT=docs/data/sph_set_example] [MODEL_CV=0.17] bench/sph_set_example.sh [build/pcrit]
-# MODEL_CV as in bench/sph_table_example.sh (the d = 0.3 R0 band and off-node error in quadrature).
+# MODEL_CV: the band of single-run outcomes around ΔP_c at d = 0.3 R0 (± 15–16 %, docs/model.md) and the
+# surrogate's error between the nodes (7.9 % rms at 8 off-node points, docs/results.md), in quadrature.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 PCRIT=${1:-build/pcrit}

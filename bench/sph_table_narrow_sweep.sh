@@ -1,9 +1,9 @@
 #!/bin/sh
-# The narrow-pore column of the coupled SPH table: w 1.7 and 2.0 µm, which d = 0.3 R0 cannot
-# resolve (w ≥ 2 d = 2.34 µm), at d = 0.2 R0 with the table's other options (issue 7;
-# docs/results.md, session 17). Resumable like bench/sph_table_sweep.sh: every run is stored in
-# the database, so rerunning the same command after an interruption repeats nothing, with a
-# binary built from the same sources (data/sweeps/README.md says which).
+# The narrow-pore column of the coupled SPH ΔP_c table (w 1.7 and 2.0 µm at d = 0.2 R0), as a sweep.
+# These widths d = 0.3 R0 cannot resolve (w ≥ 2 d = 2.34 µm); the table's other options
+# (docs/results.md). Resumable like bench/sph_table_sweep.sh: every run is stored in the database,
+# so rerunning the same command after an interruption repeats nothing, with a binary built from the
+# same sources (data/sweeps/README.md says which).
 # First pressures: the quasi-static d = 0.2 R0 table × 0.85, then × the coupled/quasi-static
 # ratio of the nearest point finished so far (--dp-guess-learn).
 # --undecided-retries 2: a run that is still creeping at t_max goes on to 2 × and 3 × t_max.

@@ -1,10 +1,11 @@
 #!/bin/sh
-# Off-node SPH points for the surrogate's interpolation error at the table's own spacing (issue 7;
-# docs/results.md, session 16). The table's options (bench/sph_table_options.sh) and its binary (src
-# dd283867e501, data/sweeps/README.md), a point between the nodes, stored in its own database so that
-# `pcrit table` on the table's database never sees it. First pressure: the surrogate's prediction.
+# One coupled SPH ΔP_c point between the table's nodes, for the surrogate's interpolation error.
+# The error at the table's own spacing (docs/results.md). The table's options
+# (bench/sph_table_options.sh) and its binary (src dd283867e501, data/sweeps/README.md), a point
+# between the nodes, stored in its own database so that `pcrit table` on the table's database never
+# sees it. First pressure: the surrogate's prediction.
 # Usage: PCRIT=<binary of src dd283867e501> bench/sph_table_offnode.sh T_UM W_UM KAPPA_J DP_GUESS_PA
-# The narrow-pore column (d = 0.2 R0, its binary src 9484c4d91f78; session 23):
+# The narrow-pore column (d = 0.2 R0, its binary src 9484c4d91f78):
 #   D=0.2 DB=data/sweeps/sph_d02_narrow_offnode.sqlite PCRIT=… bench/sph_table_offnode.sh …
 set -eu
 cd "$(dirname "$0")/.."

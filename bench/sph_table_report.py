@@ -23,9 +23,9 @@ for ckey, inp, dpc, lo, hi, st, n, wall, c in db.execute("select key, inputs_jso
     else:
         short = st
     safety = keys[ek].get("run", {}).get("run", {}).get("substep_safety", 0.5)
-    if safety != 0.5:  # a point rerun with a finer membrane sub-step than the default (session 21)
+    if safety != 0.5:  # a point rerun with a finer membrane sub-step than the default
         short += f" (sub-step safety {safety:g})"
-    if j.get("expand_factor", 1.2) != 1.2:  # a rerun with a narrower bracket growth (sessions 20-21)
+    if j.get("expand_factor", 1.2) != 1.2:  # a point rerun with a narrower bracket growth than the table's 1.2
         short += f" (expand {j['expand_factor']:g})"
     rows.append((t, w, kap, dpc, lo, hi, short, n, wall, j["initial_dp_pa"], runs))
 # in-progress points: evaluation keys with no critical row

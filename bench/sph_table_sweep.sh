@@ -1,16 +1,16 @@
 #!/bin/sh
-# The coupled SPH ΔP_c table at d = 0.3 R0 (issue 7; docs/results.md, "A coupled SPH ΔP_c table at
-# d = 0.3 R0"). Resumable: every run is stored in the database, so rerunning the same command after an
-# interruption repeats nothing — but only with a binary built from the same sources (the cache key
-# holds their hash; data/sweeps/README.md).
+# The coupled SPH ΔP_c table at d = 0.3 R0, as a resumable sweep (one κ slice per process).
+# docs/results.md, "A coupled SPH ΔP_c table at d = 0.3 R0: how it is run". Resumable: every run is
+# stored in the database, so rerunning the same command after an interruption repeats nothing — but
+# only with a binary built from the same sources (the cache key holds their hash; data/sweeps/README.md).
 # First pressures: the quasi-static d = 0.3 R0 table × 0.85 for a slice's first point, then × the
-# coupled/quasi-static ratio of the nearest point finished so far (--dp-guess-learn; the ratio ran
-# 0.6–1.2 over session 9's points).
-# Fluid springs: the default k = max(10 ΔP, 75 G_s/R0) d (session 11). With 10 ΔP d alone, points
-# whose lowest run is a long blocked one at low ΔP blew up (session 9); uniformly stiffer springs
-# moved the narrow pore's ΔP_c (session 10). docs/results.md, sessions 10–11.
-# --undecided-retries 1: the table's configuration (the default before session 14); its slow
-# points are rerun with 2 (data/sweeps/README.md).
+# coupled/quasi-static ratio of the nearest point finished so far (--dp-guess-learn; the ratio runs
+# 0.6–1.2 over the table's first points).
+# Fluid springs: the default k = max(10 ΔP, 75 G_s/R0) d. With 10 ΔP d alone, points whose lowest
+# run is a long blocked one at low ΔP blew up; uniformly stiffer springs moved the narrow pore's
+# ΔP_c (docs/results.md).
+# --undecided-retries 1: the configuration the stored table was built with (the current default is
+# 3); its slow points are rerun with 2 (data/sweeps/README.md).
 # --tol 0.1: ΔP_c is the final bracket's midpoint, the bracket no finer than the threshold band
 # (± 3.6 % at T 2.6, w 2.4 µm; docs/model.md).
 # Usage: [PCRIT=path/to/pcrit] [DB=…] bench/sph_table_sweep.sh KAPPA_LIST TAG [extra sweep options]

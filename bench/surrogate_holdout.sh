@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Interpolation error of the shipped quasi-static surrogate table against held-back points:
+# Interpolation error of the shipped quasi-static surrogate table against held-back points, as a CSV.
 # ΔP_c computed directly (`pcrit critical --method quasi-static`, same resolution and options as the
 # table) at points off the table's nodes, against `pcrit predict --model surrogate` there.
 # Usage: bench/surrogate_holdout.sh [TABLE]   Writes docs/data/surrogate_holdout.csv.

@@ -1,6 +1,7 @@
 #!/bin/sh
-# Outcome of single coupled runs at a list of pressures, two at a time on one thread each: how wide
-# the band is where passed and blocked mix near ΔP_c (docs/results.md, session 10, "Threshold noise").
+# Outcome of single coupled runs at a list of pressures: the band where passed and blocked mix near ΔP_c.
+# Two runs at a time on one thread each (docs/results.md, "Threshold noise: one run does not decide
+# near ΔP_c").
 # Usage: [PCRIT=build/pcrit] [OUT=build/threshold_band] [T_UM=2.6] [W_UM=2.4] [KAPPA_J=2e-19] \
 #          bench/threshold_band.sh P1 P2 … [-- extra simulate options]
 #   The scene is (default) the narrow pore T = 2.6, w = 2.4 µm, κ = 2e-19 J at the SPH table's settings (d = 0.3 R0);

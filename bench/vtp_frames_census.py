@@ -1,6 +1,5 @@
 #!/usr/bin/env python3
-"""Per particle frame of a `pcrit simulate --vtk-every N` run: where the cytoplasm sits against the tip, and
-the pressures by phase (session 27).
+"""Per particle frame of a `pcrit simulate --vtk-every N` run: the cytoplasm against the tip, pressures by phase.
 
 Usage: vtp_frames_census.py DIR [TIP_UM=24] [NECK_UM=0.8] [DP_PA]   (standard library only)
 

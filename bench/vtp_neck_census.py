@@ -3,10 +3,10 @@
 
 Usage: vtp_neck_census.py particles_N.vtp [TIP_UM=24] [PERIOD_UM=24] [NECK_UM=0.8]   (standard library only)
 
-The funnel unit is periodic in x (period l1 + l2 + l3). Frames written before session 19 hold a cell
+The funnel unit is periodic in x (period l1 + l2 + l3). Frames written by older builds hold a cell
 particle past the tip at x − period, so cell particles with x < period / 2 are taken as downstream
-(x + period). Since session 19 the writer puts the cell's particles at the image nearest its centre
-(unwrapped like the membrane frame), and for a cell at the tip this rule then changes nothing. Prints the
+(x + period); current builds put the cell's particles at the image nearest its centre (unwrapped like
+the membrane frame), and for a cell at the tip this rule then changes nothing. Prints the
 cytoplasm particles upstream of the neck (x < tip − NECK), in it and downstream (x > tip + NECK),
 with their mean pressures, and the plasma's mean pressure just upstream and downstream of the cell.
 """

@@ -1,8 +1,8 @@
 #pragma once
-// The one interface calibration and design see (DESIGN §1, §6): ΔP_c(T, w, G_s, κ).
+// The one interface calibration and design see: ΔP_c(T, w, G_s, κ) (docs/model.md, "One interface for every model").
 // Implementations: SurrogateModel (interpolated SPH table), SurrogateSet (several tables of
 // different resolution), YoungLaplaceModel (Eq. 1),
-// SphCriticalPressureModel (adapter around the SPH bisection, wired by the lead).
+// SphCriticalPressureModel (adapter around the SPH bisection of solver/critical/).
 // Fits and design run the same code whichever model sits behind this interface.
 #include <functional>
 #include <optional>

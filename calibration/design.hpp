@@ -1,5 +1,5 @@
 #pragma once
-// Design of the constriction (DESIGN §6): choose (T, w) within fabrication bounds that best
+// Design of the constriction: choose (T, w) within fabrication bounds that best
 // separates a healthy from a stiffened population.
 //
 // Separation measure (a signal-to-noise ratio, d′ in signal-detection terms):

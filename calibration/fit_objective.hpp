@@ -35,7 +35,7 @@ class WeightedObjective {
   // Default box: κ̂ within the model's range (or [1e-4, 1e-1]); G_s within a factor 50 of
   // the closed-form start.
   FitBounds default_bounds(double ln_gs_start) const;
-  // Start for ln G_s at fixed κ̂: the model is ∝ G_s at fixed κ̂ (DESIGN §3 scaling), so the
+  // Start for ln G_s at fixed κ̂: the model is ∝ G_s at fixed κ̂ (ΔP_c = (G_s/R0) F(T/R0, w/R0, κ̂)), so the
   // weighted least-squares G_s is one division: G = Σ y f/σ² / Σ f²/σ², f = ΔP_model/G_s.
   double start_ln_gs(double ln_kappa_hat) const;
 

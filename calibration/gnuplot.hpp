@@ -1,5 +1,5 @@
 #pragma once
-// PNG plots through gnuplot (DESIGN §7): write the script next to the PNG and run it.
+// PNG plots through gnuplot: write the script next to the PNG and run it.
 #include <string>
 
 namespace pcrit::calib {

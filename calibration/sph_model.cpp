@@ -42,7 +42,7 @@ SceneCriticalPressure built_in_sph_critical_pressure() { return scene_critical_p
 SceneCriticalPressure quasi_static_critical_pressure() {
   // The loading step in units of G_s/R0: 2 Pa at the paper's G_s = 5 µN/m, R0 = 3.9 µm, the step
   // of the shipped table (data/surrogate/README.md); scaled with G_s/R0 so that the loading path,
-  // and with it ΔP_c R0/G_s, depends on (T/R0, w/R0, κ̂) only (DESIGN §3).
+  // and with it ΔP_c R0/G_s, depends on (T/R0, w/R0, κ̂) only, as the scaling ΔP_c = (G_s/R0) F requires.
   return [](const Scene& s) {
     QuasiStaticEvaluatorOptions o;
     o.push.dp_step_pa = 2.0 / (5e-6 / 3.9e-6) * s.membrane.gs_n_per_m / s.membrane.shape.r0_m;

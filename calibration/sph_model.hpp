@@ -1,7 +1,7 @@
 #pragma once
-// Adapter from the SPH bisection (solver/critical/, wired by the lead) to the calibration
-// interface: a DesignPoint overrides T, w, G_s, κ of a base scene and the supplied function
-// computes ΔP_c for that scene. Until the lead provides the function, the CLI refuses
+// Adapter from the SPH bisection (solver/critical/) to the calibration interface: a
+// DesignPoint overrides T, w, G_s, κ of a base scene and the supplied function computes ΔP_c
+// for that scene. Without a function (an empty SceneCriticalPressure) the CLI refuses
 // `--model sph` with exit 2 (sph_model_available() is false) instead of inventing a number.
 #include <functional>
 
@@ -34,7 +34,7 @@ SceneCriticalPressure built_in_sph_critical_pressure();
 SceneCriticalPressure quasi_static_critical_pressure();
 inline bool sph_model_available() { return static_cast<bool>(built_in_sph_critical_pressure()); }
 inline constexpr const char* kSphNotBuiltMessage =
-    "--model sph: the SPH critical-pressure model is not built into this version of pcrit (the bisection in "
-    "solver/critical/ is not wired to the calibration interface yet); use --model surrogate or young-laplace";
+    "--model sph: the SPH critical-pressure model is not built into this version of pcrit (no "
+    "critical-pressure function of a scene is linked); use --model surrogate or young-laplace";
 
 }  // namespace pcrit::calib

@@ -28,10 +28,9 @@ SurrogateTable make_standin_table() {
       for (double wh : t.w_hat) t.f.push_back(standin_f(th, wh, k));
   t.provenance = {
       {"source", "SYNTHETIC analytic stand-in (calibration/standin_model.cpp), NOT SPH data: for tests and the "
-                 "worked example until the SPH table lands"},
+                 "worked example"},
       {"resolution", "none (closed form F = A exp(a/(t w)) (1 + b kappa/(t w)^2), a = 1.33, b = 1)"},
       {"code_version", "calibration stand-in v1"},
-      {"date", "2026-12-13"},
       {"command", "unit test StandinTable.ShippedFileMatchesGenerator regenerates it as <gtest TempDir>/calib_standin_synthetic.csv (make_standin_table())"},
       {"r0_um", "3.9"},
   };

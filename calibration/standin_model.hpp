@@ -1,7 +1,7 @@
 #pragma once
-// Analytic stand-in for F(T/R0, w/R0, κ̂) — SYNTHETIC, for tests and the worked example until
-// the SPH table lands. It is not physics and not a fit to anything but one point: it has the
-// qualitative behaviour the paper reports (Fig. 5: ΔP_c falls with w and T, rises steeply as w
+// Analytic stand-in for F(T/R0, w/R0, κ̂) — SYNTHETIC, for tests and the worked example. It is
+// not physics and not a fit to anything but one point: it has the qualitative behaviour the
+// paper reports (Fig. 5: ΔP_c falls with w and T, rises steeply as w
 // shrinks, the w-trend is milder at larger T) and a weak, geometry-dependent κ effect
 // (bending matters more in tighter pores), and it passes through the paper's point
 // F(3/3.9, 2.4/3.9, 0.0026) = 3.56 (ΔP_c = 4.56 Pa at G_s = 5 µN/m):

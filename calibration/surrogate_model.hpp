@@ -1,5 +1,5 @@
 #pragma once
-// Database surrogate: ΔP_c = (G_s/R0) F(T/R0, w/R0, κ̂), κ̂ = κ/(G_s R0²) (DESIGN §3), with F
+// Database surrogate: ΔP_c = (G_s/R0) F(T/R0, w/R0, κ̂), κ̂ = κ/(G_s R0²) (the scaling law), with F
 // interpolated in a SurrogateTable by GSL: ln F bicubic in (T/R0, w/R0) on each κ̂ slice
 // (gsl_spline2d; bilinear when an axis has < 4 nodes), then Steffen's monotone cubic in ln κ̂
 // across slices (linear for 2 slices). ln F because F rises steeply as w shrinks: its

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <ctime>
 #include <fstream>
 #include <set>
 
@@ -13,16 +12,13 @@
 namespace pcrit::calib {
 
 const std::vector<std::string>& required_provenance_keys() {
-  static const std::vector<std::string> keys = {"source", "resolution", "code_version", "date", "command"};
+  static const std::vector<std::string> keys = {"source", "resolution", "code_version", "command"};
   return keys;
 }
 
 std::map<std::string, std::string> sweep_table_provenance(bool coupled_sph, double d_over_r0, double bisection_tol,
                                                           double r0_m, const std::string& code_version,
                                                           const std::string& command) {
-  char date[32];
-  const std::time_t now = std::time(nullptr);
-  std::strftime(date, sizeof date, "%Y-%m-%d", std::gmtime(&now));
   char resolution[96];
   std::snprintf(resolution, sizeof resolution, "d/R0 = %.3f, bisection tol %.3f", d_over_r0, bisection_tol);
   char r0[32];
@@ -31,7 +27,6 @@ std::map<std::string, std::string> sweep_table_provenance(bool coupled_sph, doub
                                  : "quasi-static membrane push (pcrit sweep --method quasi-static)"},
           {"resolution", resolution},
           {"code_version", code_version},
-          {"date", date},
           {"command", command},
           {"r0_um", r0}};
 }
@@ -211,7 +206,7 @@ SurrogateTable make_surrogate_table(const std::vector<CriticalPressureSample>& s
         }
         t.censored[idx] = n_censored[idx] > 0;
         if (t.censored[idx]) {
-          t.f[idx] = hi[idx];  // every sample bounds the same F from below (DESIGN §3): the tightest
+          t.f[idx] = hi[idx];  // by the scaling every sample bounds the same F from below: the tightest
         } else {
           t.f[idx] = sum[idx] / count[idx];
           spread = std::max(spread, (hi[idx] - lo[idx]) / t.f[idx]);

@@ -1,7 +1,8 @@
 #pragma once
 // A table of the dimensionless critical pressure F = ΔP_c R0 / G_s on a full grid of
-// (T/R0, w/R0, κ̂ = κ/(G_s R0²)) (DESIGN §3 scaling). File format (CSV):
-//   # provenance lines: source, resolution, code_version, date, command (required keys)
+// (T/R0, w/R0, κ̂ = κ/(G_s R0²)): ΔP_c = (G_s/R0) F. File format (CSV):
+//   # provenance lines `# key: value`: source, resolution, code_version, command (required);
+//   other keys (e.g. r0_um) are kept as given
 //   t_over_r0,w_over_r0,kappa_hat,f[,censored]
 //   one row per grid node, every combination of the three axes exactly once.
 // The optional column `censored` (0 or 1) marks nodes where the model has no critical pressure,
@@ -31,7 +32,7 @@ struct SurrogateTable {
   bool any_censored() const;
 };
 
-// κ̂ = κ / (G_s R0²), the table's third axis (DESIGN §3).
+// κ̂ = κ / (G_s R0²), the table's third axis.
 inline double kappa_hat(double kappa_j, double gs_n_per_m, double r0_m) { return kappa_j / (gs_n_per_m * r0_m * r0_m); }
 
 // Provenance keys every table must state.
@@ -39,7 +40,7 @@ const std::vector<std::string>& required_provenance_keys();
 
 // The provenance of a table made from sweep results (`pcrit sweep --surrogate-table`, `pcrit table`):
 // source (the coupled SPH model or the quasi-static push), resolution (d/R0, bisection tol), code_version,
-// today's date (UTC), command and r0_um.
+// command and r0_um. No date: code_version identifies the build.
 std::map<std::string, std::string> sweep_table_provenance(bool coupled_sph, double d_over_r0, double bisection_tol,
                                                           double r0_m, const std::string& code_version,
                                                           const std::string& command);

@@ -29,7 +29,7 @@ struct TableFromStore {
 // attempt tripped one of these guards, after a blocked run, becomes a censored node at its highest
 // blocked pressure (surrogate_table.hpp): the model's "no passage without tearing the membrane"
 // (docs/model.md). Only what the caller names: a guard is a physical outcome only where a study
-// showed it is one (docs/results.md, session 18, for the membrane-stretch guard at the corner).
+// showed it is one (docs/results.md shows it for the membrane-stretch guard at the tight-pore corner).
 TableFromStore table_from_store(const std::vector<StoredCriticalRow>& rows, const std::string& command,
                                 const std::vector<std::string>& censor_guards = {});
 

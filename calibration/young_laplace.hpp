@@ -1,5 +1,5 @@
 #pragma once
-// Young–Laplace baseline of Ma et al., paper Eq. (1) with the convention of DESIGN §6:
+// Young–Laplace baseline of Ma et al., paper Eq. (1), with the convention below:
 // the cell is a liquid drop of constant cortical tension T_c. One function holds the
 // convention; everything else (model, fit) calls it.
 #include <string>
@@ -14,8 +14,8 @@ namespace pcrit::calib {
 //   front, plugging the pore of width w and thickness T: principal radii w/2 and T/2, so
 //     1/R_a = 2/w + 2/T;
 //   rear, unconfined, a spherical cap of radius R_b,rear (default R0): 1/R_b = 2/R_b,rear.
-// Check (DESIGN §6): T = 3 µm, w = 2.4 µm, R0 = 3.9 µm gives 1.5 − 0.5128 = 0.9872 µm⁻¹, so
-// ΔP_c = 4.56 Pa ⇔ T_c = 4.56 / 0.9872e6 = 4.62 µN/m (the "≈ 4.6 µN/m" quoted there).
+// Check: T = 3 µm, w = 2.4 µm, R0 = 3.9 µm gives 1.5 − 0.5128 = 0.9872 µm⁻¹, so the paper's
+// ΔP_c = 4.56 Pa ⇔ T_c = 4.56 / 0.9872e6 = 4.62 µN/m (≈ 4.6 µN/m).
 // A pore so wide that the front is flatter than the rear gives a non-positive value.
 double young_laplace_curvature_per_m(double t_m, double w_m, double rear_radius_m);
 

@@ -11,7 +11,7 @@ function(pcrit_test_folder folder label timeout)
     PCRIT_EXE="$<TARGET_FILE:pcrit>" PCRIT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_dependencies(${folder}_tests pcrit)
   # PASSIVE: threads that wait sleep instead of spinning, as ./test.sh sets it, so a ctest run by
-  # hand beside other work (e.g. a sweep) does not starve (docs/results.md, session 19).
+  # hand beside other work (e.g. a sweep) does not starve (docs/results.md).
   gtest_discover_tests(${folder}_tests PROPERTIES LABELS ${label} TIMEOUT ${timeout}
     ENVIRONMENT OMP_WAIT_POLICY=PASSIVE
     DISCOVERY_TIMEOUT 60 WORKING_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# RMS distance of `pcrit stretch` (initial bending reference) from the Mills et al. (2004)
-# means, for a range of G_s: over the small forces (< 70 pN) and over all measured forces.
+# RMS distance of `pcrit stretch` from the Mills et al. (2004) optical-tweezers means, for a range of G_s.
+# With the initial bending reference; over the small forces (< 70 pN) and over all measured forces.
 # Run from the repository root after building build/pcrit. Prints one line per G_s.
 set -euo pipefail
 csv=data/reference/mills2004_stretch.csv

@@ -1,5 +1,5 @@
 #pragma once
-// The two failure kinds every entry point distinguishes (DESIGN §7):
+// The two failure kinds every entry point distinguishes:
 //   InputError     -> exit 2: the message names the option/key and its allowed range;
 //   NumericalError -> exit 3: the message names the guard that tripped and the step.
 #include <stdexcept>

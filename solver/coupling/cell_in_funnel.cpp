@@ -121,7 +121,7 @@ std::unique_ptr<CellInFunnel> build_cell_in_funnel(const Scene& scene, const Cou
   settings.membrane_wall_pairs = o.membrane_wall_contact == MembraneWallContact::Sph;
   settings.membrane_pressure_from_fluid = o.membrane_pressure_from_fluid;
   // The coupled run keeps the uncapped mirror it was validated with: with the cap the coarse
-  // 6 Pa run's peak Re rose from ≤ 0.1 to 0.112 (session 5, not yet understood; see docs/model.md).
+  // 6 Pa run's peak Re rose from ≤ 0.1 to 0.112 (not understood; see docs/model.md).
   settings.max_mirror_ratio = std::numeric_limits<double>::infinity();
   sys->fluid = std::make_unique<sph::FluidSolver>(sph::funnel_domain(funnel, h, d), std::move(p), settings);
   set_driving_pressure(*sys, scene.membrane, o, scene.dp_pa);

@@ -1,7 +1,7 @@
 #pragma once
 // The paper's forward model assembled: the cell (membrane mesh) lying flat in the chamber
 // upstream of the funnel, its vertices SPH particles, cytoplasm inside, plasma outside,
-// wall particles in the solid (DESIGN §3–4, paper Fig. 2c). The membrane and the SPH code
+// wall particles in the solid (paper Fig. 2c; docs/model.md, "The coupled run"). The membrane and the SPH code
 // meet only here and in the stepper.
 #include <cstdint>
 #include <memory>
@@ -20,7 +20,7 @@ namespace pcrit {
 // sums like any fluid particle (so they stay ≈ d/2 from the wall surface, an O(d) narrowing of
 // the pore) and the repulsion acts inside r_c. Repulsion: membrane and wall particles do not
 // interact in the SPH sums; only the repulsion (range r_c) holds the membrane off the wall.
-// Repulsion is the default (session 8): the paper has no friction, and the SPH contact both
+// Repulsion is the default: the paper has no friction, and the SPH contact both
 // drags the membrane like friction and narrows the pore by ≈ d in T and in w.
 enum class MembraneWallContact { Sph, Repulsion };
 inline const char* to_string(MembraneWallContact c) { return c == MembraneWallContact::Sph ? "sph" : "repulsion"; }
@@ -38,17 +38,17 @@ struct CouplingOptions {
   // like any other) or the surrounding fluid's (SphSettings::membrane_pressure_from_fluid).
   bool membrane_pressure_from_fluid = false;
   // Fluid–wall safety repulsion (not in the paper): plasma squeezed between the cell and a
-  // wall at T = 3 µm was pushed into the wall (guard particle_in_wall at d = 0.15 R0,
-  // 2026-12-13). Range fluid_wall_range_over_d·d (below the lattice's own d/2 distance from
+  // wall at T = 3 µm was pushed into the wall (guard particle_in_wall at d = 0.15 R0).
+  // Range fluid_wall_range_over_d·d (below the lattice's own d/2 distance from
   // planar walls, so a resting lattice feels nothing there), k = fluid_wall_stiffness_over_load · ΔP d.
   // A cell blocked at low ΔP lies on the taper's walls for 10⁵ steps with plasma particles caught
   // in the 0.1 µm film between membrane and wall. The membrane's elastic tension, which presses
   // that film at the taper's corner, scales with G_s, not ΔP: at 10 ΔP d alone one such particle
   // was pushed into the wall and the cell blew up (guards mach and membrane_stretch in 5 of 12
-  // points of session 9's d = 0.3 R0 sweep). Hence the floor below (session 11): k =
+  // points of a d = 0.3 R0 sweep). Hence the floor below: k =
   // max(10 ΔP, 75 G_s/R0) d, which is 10 ΔP d above ΔP = 7.5 G_s/R0 (9.6 Pa healthy). Uniformly
   // stiffer springs (30–100 ΔP d) also stopped the blow-up but roughened a fast passage and moved
-  // the narrow pore's threshold (docs/results.md, session 10). k ramps with the body force
+  // the narrow pore's threshold (docs/results.md). k ramps with the body force
   // (cell_run.cpp), as ΔP does.
   double fluid_wall_range_over_d = 0.3;
   double fluid_wall_stiffness_over_load = 10.0;
@@ -58,7 +58,7 @@ struct CouplingOptions {
   double barrier_range_over_d = 0.3;
   double barrier_stiffness_over_load = 10.0;
   // Floor on both fluid springs (fluid–wall and barrier): k ≥ fluid_spring_floor_over_gs_r0 ·
-  // (G_s/R0) d (see above). Both terms scale with G_s and ΔP together (DESIGN §3 scaling law).
+  // (G_s/R0) d (see above). Both terms scale with G_s and ΔP together, as the scaling law ΔP_c = (G_s/R0) F requires.
   double fluid_spring_floor_over_gs_r0 = 75.0;
   // Background pressure p_b = background_over_dp · ΔP (suppresses the tensile instability;
   // it also sets how strongly the particle arrangement resists rearrangement).

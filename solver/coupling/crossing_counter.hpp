@@ -1,7 +1,8 @@
 #pragma once
-// Fluid particles on the wrong side of the membrane (cytoplasm outside, plasma inside):
-// the trap of DESIGN §4 — measured, not trusted. A cytoplasm particle outside the cell's bounding
-// box is outside; every particle inside it is judged by the exact winding number of the closed
+// Fluid particles on the wrong side of the membrane (cytoplasm outside, plasma inside): nothing
+// in the paper's model stops a fluid particle from slipping between membrane particles, so
+// crossings are measured, not trusted. A cytoplasm particle outside the cell's bounding box is
+// outside; every particle inside it is judged by the exact winding number of the closed
 // membrane (sum of solid angles / 4π, Van Oosterom & Strackee 1983).
 #include <cstddef>
 #include <cstdint>

@@ -1,7 +1,7 @@
 #pragma once
-// The wrong-side fluid particles at every fluid step (issue 5: crossings "counted every step"),
+// The wrong-side fluid particles at every fluid step (crossings counted at every step, not only at samples),
 // exact, for 4 % of a fluid step at d = 0.15 R0, where the winding-number scan of crossing_counter
-// costs 1.6 fluid steps (bench_coupling, docs/results.md session 31).
+// costs 1.6 fluid steps (bench_coupling, docs/results.md).
 //
 // Why it is exact: a particle changes side only by passing through the membrane, and its distance
 // s to the membrane changes over a step by at most its own displacement plus the largest vertex

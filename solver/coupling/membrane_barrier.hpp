@@ -1,13 +1,13 @@
 #pragma once
-// Fluid–membrane barrier (not in the paper, which relies on the volume penalty; DESIGN §4
-// asks to measure crossings rather than trust it). Membrane vertices are as far apart as the
+// Fluid–membrane barrier (not in the paper, which relies on the volume penalty; crossings are
+// measured rather than trusted, crossing_tracker.hpp). Membrane vertices are as far apart as the
 // fluid spacing and stretch by up to ~60 % in the funnel, so a fluid particle pushed by the
 // pressure can slip between them. Each plasma / cytoplasm particle closer than r_b to its
 // nearest membrane triangle feels E = ½ k_b (r_b − s)², s its distance to the triangle counted
 // positive on its own side (plasma outside, cytoplasm inside); the opposite force goes to the
 // triangle's vertices in the barycentric weights of the closest point, so momentum is conserved.
-// The side is the pseudonormal's at the closest point (pseudonormals.hpp). Until session 31 it was
-// the closest triangle's face normal, which next to a sharp edge or vertex can call a particle on
+// The side is the pseudonormal's at the closest point (pseudonormals.hpp), not the closest
+// triangle's face normal: next to a sharp edge or vertex the face normal can call a particle on
 // its own side wrong (and push it through) or one on the wrong side right (and push it deeper).
 #include <cstddef>
 #include <cstdint>
@@ -33,7 +33,7 @@ class MembraneBarrier {
   // in x). Uses the solver's current neighbour list. Returns the number of fluid particles
   // inside the range.
   std::size_t apply(const MembraneBarrierParams& params, const Vec3List& x_m, sph::FluidSolver& fluid);
-  // Particle-steps where the face normal would have given the other side (the pre-session-31 barrier).
+  // Particle-steps where the closest face's normal would have given the other side (a face-normal barrier).
   long face_side_disagreements() const { return face_side_disagreements_; }
 
  private:

@@ -1,5 +1,5 @@
 #pragma once
-// Multiple time stepping (DESIGN §4): within one fluid step the hydrodynamic force on each
+// Multiple time stepping: within one fluid step the hydrodynamic force on each
 // membrane particle is held fixed while the stiff elastic (Eqs. 2–6) and wall forces are
 // integrated with velocity Verlet in n sub-steps, so a stiff membrane does not shrink
 // the fluid step (r-RESPA, Tuckerman, Berne & Martyna 1992).

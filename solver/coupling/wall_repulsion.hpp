@@ -18,9 +18,9 @@ struct MembraneWallRule {
   // r_c: the paper's d, but never more than max_range_m, one physical film thickness for every
   // scene. The repulsion narrows the channel by ≈ 2 r_c in T and in w; a range that followed
   // the scene (e.g. the gap the resting cell leaves to the z walls) would narrow thick channels
-  // more than thin ones and turn ΔP_c's trend with T around. 0.1 µm (session 8; 0.3 µm before):
-  // a lubricating film, not a fifth of the pore. The 2.4 µm × 3 µm tip acted like 1.8 × 2.4 µm
-  // at 0.3 µm and the membrane-only ΔP_c was 3.4 × higher (docs/results.md, session 8). The
+  // more than thin ones and turn ΔP_c's trend with T around. 0.1 µm: a lubricating film, not a
+  // fifth of the pore. With 0.3 µm the 2.4 µm × 3 µm tip acted like 1.8 × 2.4 µm and the
+  // membrane-only ΔP_c was 3.4 × higher (docs/results.md). The
   // resting cell (2.30 µm thick) feels no wall down to T = 2.5 µm; thinner, it starts squeezed.
   double range_over_d = 1.0;
   double max_range_m = 0.1e-6;

@@ -1,5 +1,5 @@
 #pragma once
-// Bracketed bisection on ΔP for the critical pressure ΔP_c (DESIGN §5).
+// Bracketed bisection on ΔP for the critical pressure ΔP_c (docs/model.md, "The coupled run").
 //
 // 1. Evaluate the first guess; expand by `expand_factor` (down after a pass, up after a
 //    block) until one pressure blocks and one passes, within [min_dp_pa, max_dp_pa].
@@ -25,7 +25,7 @@ struct BisectionOptions {
   double max_dp_pa = 1000.0;
   // Three retries watch a run up to 8 t_max. The coupled run goes on from where it stopped, so
   // a retry costs only the time the run still needs. Passage times grow like 1/ΔP: at T 4.0,
-  // w 3.2 µm, 1.07 Pa passed at 1.22 s, beyond the 2 × 0.5 s one retry gave (session 14).
+  // w 3.2 µm, 1.07 Pa passed at 1.22 s, beyond the 2 × 0.5 s one retry gives.
   int undecided_retries = 3;
   double t_max_growth = 2.0;
   int max_evaluations = 60;

@@ -17,7 +17,8 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 
 BisectionOptions effective_bisection(const Scene& scene, const CriticalOptions& o) {
   BisectionOptions b = o.bisection;
-  // Quasi-static scaling ΔP_c = (G_s/R0) F with F = 3.56 at the paper's point (DESIGN §3).
+  // Quasi-static scaling ΔP_c = (G_s/R0) F with F = 3.56 at the paper's point (its 4.56 Pa at
+  // G_s = 5 µN/m, R0 = 3.9 µm).
   if (o.initial_guess_pa)
     b.initial_dp_pa = o.initial_guess_pa(scene);
   else if (o.initial_from_scaling)

@@ -23,7 +23,7 @@ struct EvaluatorFactory {
 
 struct CriticalOptions {
   BisectionOptions bisection;
-  bool initial_from_scaling = true;  // first guess 3.56 G_s/R0 (DESIGN §3 scaling) unless set
+  bool initial_from_scaling = true;  // first guess 3.56 G_s/R0 (ΔP_c = (G_s/R0) F, F = 3.56 at the paper's point) unless set
   // Per-scene first guess [Pa] (e.g. read off a table, calibration/first_guess.hpp); when set it
   // replaces both the scaling and bisection.initial_dp_pa.
   std::function<double(const Scene&)> initial_guess_pa;

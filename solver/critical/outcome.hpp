@@ -1,5 +1,5 @@
 #pragma once
-// What one forward run at a given ΔP tells the bisection (DESIGN §5).
+// What one forward run at a given ΔP tells the bisection.
 #include <string>
 
 namespace pcrit {

@@ -1,5 +1,5 @@
 #pragma once
-// SQLite store of forward-run evaluations and critical pressures (DESIGN §5, §7).
+// SQLite store of forward-run evaluations and critical pressures.
 // Evaluations are keyed by a hash of everything that can change a run's outcome (the
 // scene without ΔP, the run options, the code version) plus ΔP and the t_max factor, so
 // no simulation is run twice; each row is committed on its own, so an interrupted

@@ -1,5 +1,5 @@
 #pragma once
-// The funnel of DESIGN §2 as an exact signed distance function, periodic in x.
+// The funnel (paper Fig. 3; docs/model.md, "Funnel geometry") as an exact signed distance function, periodic in x.
 //
 // Coordinates: x along the flow, y across the width (centred), z across the thickness
 // (z in [-T/2, T/2]). One unit is laid out so that the chamber where the cell starts is

@@ -1,5 +1,5 @@
 #pragma once
-// Funnel geometry of one periodic unit (paper Fig. 3, DESIGN §2). SI units.
+// Funnel geometry of one periodic unit (paper Fig. 3; docs/model.md, "Funnel geometry"). SI units.
 namespace pcrit {
 
 struct GeometryParams {

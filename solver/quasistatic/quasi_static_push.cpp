@@ -128,7 +128,7 @@ QuasiStaticState QuasiStaticPush::solve(double dp_pa, const Vec3List& x0, double
   double dt = dt0, alpha = 0.1;
   int since_negative = 0;
   double r = forces(s.x_m);
-  // Stagnation (DESIGN §5's blocked test, in FIRE steps): the centroid moved less than
+  // Stagnation (the coupled run's blocked test, in FIRE steps): the centroid moved less than
   // stall_over_d · d over the last stall_window steps. Near the threshold the seal, re-read
   // from the shape, keeps a residual above the tolerance while the cell no longer moves.
   std::vector<double> centroid_history;

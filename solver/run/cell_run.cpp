@@ -177,9 +177,9 @@ RunSummary CellRun::run(double t_max_factor, RunObserver* observer, double progr
   // The fluid–wall spring ramps over the body force's ramp, but never faster than the flow moves
   // a particle one spacing: the seeded points it eases out then move slower than the flow. For a
   // 100 × stiff cell 2 τ is 19 µs, and its G_s-sized spring floor (cell_in_funnel.hpp) kicked
-  // them to peak Re 0.20 (0.064 without the floor; session 11). Both times scale as τ; for the
+  // them to peak Re 0.20 (0.064 without the floor). Both times scale as τ; for the
   // healthy cell d/u_est > 2 τ only below ≈ 3–5 Pa (4.5 ms at 1.7 Pa), far from the taper.
-  // Without the ramp (ramp_fluid_wall_spring false) the spring is at full k from t = 0, as in session 9.
+  // Without the ramp (ramp_fluid_wall_spring false) the spring is at full k from t = 0.
   const double spring_ramp =
       warm_ || !opt_.ramp_fluid_wall_spring ? 0.0 : std::max(ramp, sys.spacing_m / sys.u_estimate_m_per_s);
   const double sample_dt = opt_.sample_interval_over_tau * tau;
@@ -300,7 +300,7 @@ RunSummary CellRun::run(double t_max_factor, RunObserver* observer, double progr
     fluid.set_body_force_factor(ramp_factor(t, ramp));
     // (1)–(4) fluid rates on every particle, membrane particles included.
     fluid.update_neighbours();
-    // Crossings at every step (issue 5), exact (crossing_tracker.hpp); at a sample also by the
+    // Crossings at every step, exact (crossing_tracker.hpp); at a sample also by the
     // winding number of every particle, and any difference is counted and the tracker set right.
     sum.fluid_crossings = std::max(sum.fluid_crossings, tracker.update(sys.x_m, fluid, clock.fluid_step_m));
     if (check_pending) {

@@ -1,6 +1,6 @@
 #pragma once
-// One forward run of the paper's model (issue 5): the cell in the funnel driven by ΔP until
-// it passes, blocks, or t_max (DESIGN §5), with stability guards and membrane sub-steps.
+// One forward run of the paper's model: the cell in the funnel driven by ΔP until it passes,
+// blocks, or t_max (docs/model.md, "The coupled run"), with stability guards and membrane sub-steps.
 // Time scales are in units of τ = μ_out R0 / G_s, the membrane's viscous relaxation time,
 // so they follow the cell when G_s changes; the blocked window in units of the slower
 // τ_cell = max(μ_in, μ_out) R0 / G_s (block_window_s).
@@ -20,14 +20,14 @@ namespace pcrit {
 struct RunOptions {
   double t_max_s = 0.4;                      // simulated time limit (then "undecided")
   double ramp_over_tau = 2.0;                // body force ramps linearly from 0 over this time
-  bool ramp_fluid_wall_spring = true;        // the fluid–wall spring ramps too (session 10); false: full k at t = 0
-  double block_window_over_tau = 100.0;      // "stopped" is judged over this window [τ_cell] (20 until session 25)
+  bool ramp_fluid_wall_spring = true;        // the fluid–wall spring ramps too (cell_run.cpp); false: full k at t = 0
+  double block_window_over_tau = 100.0;      // "stopped" is judged over this window [τ_cell] (why 100: block_window_s)
   double block_displacement_over_r0 = 0.01;  // centre displacement over the window below this → stopped
   // Probe of the rest state (0: off). When the cell first comes to rest in the funnel it is moved
   // sideways by this much, away from the midline (the side its centre already leans to), and
   // judged again over a new window: blocked only if it comes to rest again. Near the threshold a
   // cell can rest in the neck for 0.2 s and then go through after a slow sideways drift
-  // (docs/results.md, session 26), so a verdict after one quiet window may be a wait.
+  // (docs/results.md), so a verdict after one quiet window may be a wait.
   double block_probe_m = 0.0;
   double sample_interval_over_tau = 0.25;    // trajectory sampling and outcome checks
   double substep_safety = 0.5;               // membrane sub-step = safety · 2/ω_max
@@ -47,10 +47,10 @@ double relaxation_time_s(const Scene& scene, double mu_pa_s);
 // cytoplasm more viscous than the plasma needs a window as much longer. With the window in units of
 // μ_out alone, a cell with μ_in = 5 μ_out at 9 Pa (d = 0.3 R0, the paper's pore) was called blocked
 // at 0.326 s while still creeping into the tip; under a 5 × window it crept 1.9 µm further and came
-// to rest where the μ_in = μ_out cell blocks (session 24). 20 τ_cell was still too short: near the
+// to rest where the μ_in = μ_out cell blocks. A 20 τ_cell window is too short: near the
 // threshold a cell pauses or creeps at 1–6 µm/s in the neck for 0.05–0.13 s and then goes through
 // (d = 0.3 R0, μ_in = μ_out: 7.49 and 8.24 Pa blocked under 20 τ, passed under 100 τ; 6.0, 7.1 Pa blocked
-// under 100 and 300 τ alike, docs/results.md, session 25), so the default is 100 τ_cell.
+// under 100 and 300 τ alike, docs/results.md), so the default is 100 τ_cell.
 double block_window_s(const Scene& scene, const RunOptions& opt);
 
 struct TrajectorySample {
@@ -82,7 +82,7 @@ struct RunSummary {
   // particle, and at how many it differed (then the winding number is taken; expected 0).
   long crossing_checks = 0, crossing_check_mismatches = 0;
   // Particle-steps at which the fluid–membrane barrier's side (the pseudonormal's) differed from
-  // the closest face's normal, the side the barrier took before session 31 (membrane_barrier.hpp).
+  // the closest face's normal, the side a face-normal barrier would take (membrane_barrier.hpp).
   long barrier_face_side_disagreements = 0;
   // Of them, the largest count at any sample deeper past the membrane than the fluid–membrane
   // barrier's range, where nothing pushes them back (docs/model.md); and the deepest at any sample.

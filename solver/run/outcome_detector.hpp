@@ -1,5 +1,5 @@
 #pragma once
-// Passed / blocked / undecided from the cell's trajectory (DESIGN §5).
+// Passed / blocked / undecided from the cell's trajectory.
 //   passed:  the whole cell is downstream of the funnel tip (its rearmost vertex past x_tip);
 //   blocked: the cell's front is in the funnel and its centre moved less than
 //            `stop_displacement_m` over the last `window_s`;

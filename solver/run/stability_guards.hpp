@@ -1,5 +1,5 @@
 #pragma once
-// Guards against a numerical blow-up (issue 5): each throws NumericalError naming the
+// Guards against a numerical blow-up: each throws NumericalError naming the
 // guard, the step and the particle, so nothing from a broken run is reported as a result.
 //   non_finite        NaN or Inf in a position or velocity
 //   particle_in_wall  a fluid or membrane particle deeper than `wall_tolerance_over_d`·d in the solid

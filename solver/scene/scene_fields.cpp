@@ -16,7 +16,7 @@ std::vector<NumericField> make_numeric_fields() {
                  std::function<double&(Scene&)> ref, bool integer = false) {
     f.push_back({std::move(key), std::move(help), to_si, lo, hi, std::move(ref), integer});
   };
-  // Geometry (DESIGN §2).
+  // Geometry (paper Fig. 3).
   add("t-um", "channel thickness T [µm] (constant along the unit; ≥ the cell's 2.57 µm thickness)", kUm, 1.0, 50.0,
       [](Scene& s) -> double& { return s.geometry.t_m; });
   add("w-um", "narrowest width w at the funnel tip [µm]", kUm, 0.5, 30.0,
@@ -31,7 +31,7 @@ std::vector<NumericField> make_numeric_fields() {
       [](Scene& s) -> double& { return s.geometry.taper_angle_deg; });
   add("chamber-extra-um", "shoulder rule: chamber width W = w + this [µm]", kUm, 0.5, 100.0,
       [](Scene& s) -> double& { return s.geometry.chamber_extra_m; });
-  // Cell shape, Eq. (7), and membrane moduli (DESIGN §3).
+  // Cell shape, Eq. (7), and membrane moduli, Eqs. (2)–(5).
   add("r0-um", "cell radius R0 in Eq. (7) [µm]", kUm, 1.0, 10.0,
       [](Scene& s) -> double& { return s.membrane.shape.r0_m; });
   add("c0-um", "Evans–Fung coefficient C0 [µm]", kUm, 0.0, 10.0,
@@ -48,14 +48,14 @@ std::vector<NumericField> make_numeric_fields() {
       [](Scene& s) -> double& { return s.membrane.kd_over_gs; });
   add("kv-over-gs-per-r0", "volume coefficient k_v of Eq. (5) as a multiple of G_s/R0 [1]", 1.0, 0.0, 1e7,
       [](Scene& s) -> double& { return s.membrane.kv_over_gs_per_r0; });
-  // Fluid (DESIGN §4).
+  // Fluid (weakly compressible SPH).
   add("mu-out-pa-s", "plasma viscosity [Pa·s]", 1.0, 1e-5, 1.0,
       [](Scene& s) -> double& { return s.fluid.mu_out_pa_s; });
   add("mu-in-pa-s", "cytoplasm viscosity [Pa·s]", 1.0, 1e-5, 1.0,
       [](Scene& s) -> double& { return s.fluid.mu_in_pa_s; });
   add("rho-kg-per-m3", "fluid density [kg/m³]", 1.0, 1.0, 1e5,
       [](Scene& s) -> double& { return s.fluid.rho_kg_per_m3; });
-  add("density-scale", "numerical density factor (keeps Re ≤ 0.1, DESIGN §4) [1]", 1.0, 1.0, 1e6,
+  add("density-scale", "numerical density factor (allowed while Re ≤ 0.1, the Stokes regime) [1]", 1.0, 1.0, 1e6,
       [](Scene& s) -> double& { return s.fluid.density_scale; });
   add("mach-max", "largest Mach number allowed by the reduced sound speed [1]", 1.0, 1e-3, 0.3,
       [](Scene& s) -> double& { return s.fluid.mach_max; });

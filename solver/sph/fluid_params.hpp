@@ -1,5 +1,5 @@
 #pragma once
-// Fluid constants for the weakly compressible SPH model (DESIGN §4). SI units.
+// Fluid constants for the weakly compressible SPH model. SI units.
 namespace pcrit {
 
 namespace sph {
@@ -15,7 +15,7 @@ struct FluidParams {
   double mu_out_pa_s = 1.2e-3;   // plasma viscosity
   double mu_in_pa_s = 6.0e-3;    // cytoplasm viscosity
   double rho_kg_per_m3 = 1000.0; // physical density
-  double density_scale = 1.0;    // numerical density factor (DESIGN §4: allowed while Re ≤ 0.1)
+  double density_scale = 1.0;    // numerical density factor (allowed while Re ≤ 0.1: Stokes flow)
   double mach_max = 0.1;         // sound speed chosen so the peak Mach number stays below this
   double h_over_d = 1.3;         // smoothing length / particle spacing; kernel support is 2h
   sph::WallVelocity wall_velocity = sph::WallVelocity::Quadratic;  // the funnel walls' ghost velocity (docs/model.md)

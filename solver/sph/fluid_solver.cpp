@@ -383,7 +383,7 @@ TimeStepLimits FluidSolver::time_step_limits() const {
   // Morris et al. (1997): dt ≤ 0.125 h²/ν. The viscous rate of particle i goes as μ/ρ_i, so ν is
   // taken at the lowest density, never above ρ0. A membrane particle at a fold fell to 0.44 ρ0;
   // with ρ0 here it then shook at 50 mm/s in place until the Mach guard, and with the lowest
-  // density the same run blocks cleanly (docs/results.md, session 22).
+  // density the same run blocks cleanly (docs/results.md).
   l.viscous_s = 0.125 * h * h * std::min(s_.rho0_kg_per_m3, min_density_kg_per_m3()) / max_viscosity_pa_s();
   const double a = std::max(max_accel_m_per_s2(), (body_factor_ * s_.body_accel_m_per_s2).norm());
   l.force_s = a > 0 ? 0.25 * std::sqrt(h / a) : std::numeric_limits<double>::infinity();

@@ -1,5 +1,5 @@
 #pragma once
-// Weakly compressible SPH (DESIGN §4) as separate public steps, so a coupled run can
+// Weakly compressible SPH as separate public steps, so a coupled run can
 // interleave membrane sub-steps between them:
 //   (1) update_neighbours()    Verlet list (rebuilt past skin/2), Morton re-sort
 //   (2) density                continuity, dρ_i/dt = ρ_i Σ_j V_j (v_i − v_j)·∇_i W_ij, computed in
@@ -9,7 +9,7 @@
 //   (5) integrate(dt, phases)  symplectic Euler: v += dt a, x += dt v for the chosen phases;
 //                              ρ += dt dρ/dt for every non-wall particle
 // Continuity rather than summation density: a lattice cut by walls and by a curved
-// membrane starts at ρ0 exactly (no spurious initial pressure, DESIGN §4 trap), and the
+// membrane starts at ρ0 exactly (no spurious initial pressure), and the
 // membrane particles, which do not sit on the lattice, need no kernel-deficiency correction.
 #include <array>
 #include <cstdint>
@@ -41,13 +41,13 @@ struct SphSettings {
   // At the staircase of a sloped wall a deep wall particle can see a single fluid particle almost
   // touching the wall; an uncapped ratio of 10–30 pushed that pair's viscous coupling past the
   // explicit stability limit and single particles shot off at up to 100 × the flow speed
-  // (cell-free funnel, d = 0.2 R0: 1e-2 vs 3.4e-4 m/s, session 5).
+  // (cell-free funnel, d = 0.2 R0: 1e-2 vs 3.4e-4 m/s).
   double max_mirror_ratio = 3.0;
   // δ of the density diffusion term δ h c Σ_j V_j ψ_ij·∇_iW_ij (δ-SPH: Molteni & Colagrossi 2009, ψ
   // with the kernel-corrected density gradient of Antuono et al. 2010)
   // between particles of the same fluid phase (never walls or membrane); 0 switches it off. Without
   // it a sheared disordered packing compresses and its pressure slows the flow (duct, 10 across:
-  // −12 % against the lattice run, session 5).
+  // −12 % against the lattice run).
   double density_diffusion = 0.1;
   // Spacing of the initial lattice. When set, the Morris viscous operator is normalised so
   // that it is exact for quadratic velocity fields on that lattice (its second moment

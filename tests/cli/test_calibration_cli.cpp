@@ -318,11 +318,11 @@ TEST_P(ShippedSphTableTest, IsTheOneItsDatabaseWrites) {
 INSTANTIATE_TEST_SUITE_P(
     CalibrationCli, ShippedSphTableTest,
     testing::Values(
-        // d = 0.3 R0, T 2.6–4.0 × w 2.4–3.2 µm × 3 κ (docs/results.md, session 16)
+        // d = 0.3 R0, T 2.6–4.0 × w 2.4–3.2 µm × 3 κ (docs/results.md)
         ShippedSphTable{"sph_d03", "data/sweeps/sph_d03.sqlite", "data/surrogate/sph_d03.csv", "", 27, 0,
                         "src:dd283867e501"},
         // d = 0.2 R0, the narrow-pore column w 1.7–2.0 µm; its T 2.6, w 1.7 µm corner tears the membrane
-        // (docs/results.md, session 23)
+        // (docs/results.md)
         ShippedSphTable{"sph_d02_narrow", "data/sweeps/sph_d02_narrow.sqlite", "data/surrogate/sph_d02_narrow.csv",
                         "--censor membrane_stretch", 18, 3, "src:9484c4d91f78"}),
     [](const testing::TestParamInfo<ShippedSphTable>& i) { return std::string(i.param.name); });

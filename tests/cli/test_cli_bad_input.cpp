@@ -1,4 +1,4 @@
-// Every kind of bad input exits 2 and names the key (issue 2).
+// Every kind of bad input exits 2 and names the key.
 #include <gtest/gtest.h>
 
 #include <fstream>

@@ -1,4 +1,4 @@
-// pcrit flow: the JSON keys of issue 4 and exit 2 on bad input.
+// pcrit flow: the JSON keys scripts rely on, and exit 2 on bad input.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 

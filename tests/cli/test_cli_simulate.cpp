@@ -103,6 +103,7 @@ TEST(SweepCli, QuasiStaticSweepWritesASurrogateTable) {
   std::string text((std::istreambuf_iterator<char>(table)), std::istreambuf_iterator<char>());
   for (const char* key : {"# source: quasi-static", "# resolution: d/R0 = 0.3", "# code_version:", "# command: pcrit sweep"})
     EXPECT_NE(text.find(key), std::string::npos) << key << "\n" << text;
+  EXPECT_EQ(text.find("# date:"), std::string::npos) << text;
   // ΔP_c at a node from the table equals the sweep's.
   std::ifstream csv(dir + "qs.csv");
   std::string header, row;
@@ -134,6 +135,7 @@ TEST(SweepCli, QuasiStaticSweepWritesASurrogateTable) {
   for (const char* key : {"# source: quasi-static", "# resolution: d/R0 = 0.300, bisection tol 0.050", "# code_version: src:",
                           "# command: pcrit table"})
     EXPECT_NE(db_text.find(key), std::string::npos) << key << "\n" << db_text;
+  EXPECT_EQ(db_text.find("# date:"), std::string::npos) << db_text;
   EXPECT_EQ(run_pcrit("table --db " + dir + "nonexistent.db --out " + dir + "x.csv").exit_code, 2);
   // Rerun: every point from the store.
   r = run_pcrit(base);

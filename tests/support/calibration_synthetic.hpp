@@ -47,7 +47,7 @@ inline SurrogateTable w_columns(const SurrogateTable& all, std::size_t j0, std::
                                 const std::string& d) {
   SurrogateTable t;
   t.provenance = {{"source", "test model"}, {"resolution", "d/R0 = " + d + ", bisection tol 0.100"},
-                  {"code_version", "t"}, {"date", "t"}, {"command", "t"}};
+                  {"code_version", "t"}, {"command", "t"}};
   t.t_hat = all.t_hat;
   t.kappa_hat = all.kappa_hat;
   t.w_hat.assign(all.w_hat.begin() + static_cast<long>(j0), all.w_hat.begin() + static_cast<long>(j1) + 1);

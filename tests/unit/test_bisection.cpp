@@ -1,4 +1,4 @@
-// The ΔP_c bisection against stand-in outcome functions with a known threshold (issue 6).
+// The ΔP_c bisection against stand-in outcome functions with a known threshold.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -62,7 +62,7 @@ TEST(CensoredTable, RoundTripsAndOnlyThenWritesTheColumn) {
 }
 
 TEST(CensoredTable, ACensoredValueOtherThanZeroOrOneNamesLineAndColumn) {
-  const std::string prov = "# source: t\n# resolution: t\n# code_version: t\n# date: t\n# command: t\n";
+  const std::string prov = "# source: t\n# resolution: t\n# code_version: t\n# command: t\n";
   std::string grid;
   for (double k : {0.001, 0.01})
     for (double t : {0.7, 0.8})
@@ -72,12 +72,12 @@ TEST(CensoredTable, ACensoredValueOtherThanZeroOrOneNamesLineAndColumn) {
   const std::string head = "t_over_r0,w_over_r0,kappa_hat,f,censored\n";
   EXPECT_TRUE(load_surrogate_table(write_text("ok.csv", prov + head + grid)).is_censored(0, 0, 0));
   std::string bad = grid;
-  bad.replace(bad.find(",0\n"), 3, ",2\n");  // the second row, line 8
+  bad.replace(bad.find(",0\n"), 3, ",2\n");  // the second row, line 7
   try {
     load_surrogate_table(write_text("bad.csv", prov + head + bad));
     FAIL() << "no error";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("line 8 column 'censored'"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("line 7 column 'censored'"), std::string::npos) << e.what();
   }
 }
 

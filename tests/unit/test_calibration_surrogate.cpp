@@ -1,5 +1,5 @@
 // Surrogate table and model: file format and validation, GSL interpolation against the
-// closed-form stand-in it samples, the DESIGN §3 scaling, out-of-table warnings.
+// closed-form stand-in it samples, the scaling ΔP_c = (G_s/R0) F, out-of-table warnings.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -24,7 +24,7 @@ std::string write_text(const std::string& name, const std::string& text) {
 }
 
 std::string provenance() {
-  return "# source: test\n# resolution: none\n# code_version: test\n# date: 2026-12-13\n# command: none\n";
+  return "# source: test\n# resolution: none\n# code_version: test\n# command: none\n";
 }
 
 std::string expect_input_error(const std::string& path) {
@@ -39,7 +39,7 @@ std::string expect_input_error(const std::string& path) {
 }  // namespace
 
 TEST(StandinTable, PassesThroughThePapersPoint) {
-  // DESIGN §3: at T = 3, w = 2.4 µm, κ̂ = 0.0026, F = 3.56 (ΔP_c = 4.56 Pa at G_s/R0 = 1.28 Pa).
+  // The paper's point: at T = 3, w = 2.4 µm, κ̂ = 0.0026, F = 3.56 (ΔP_c = 4.56 Pa at G_s/R0 = 1.28 Pa).
   EXPECT_NEAR(standin_f(3.0 / 3.9, 2.4 / 3.9, 0.0026), 3.56, 1e-12);
 }
 
@@ -61,7 +61,29 @@ TEST(SurrogateTable, RoundTripsThroughItsFile) {
   EXPECT_EQ(r.w_hat.size(), t.w_hat.size());
   EXPECT_EQ(r.kappa_hat.size(), t.kappa_hat.size());
   for (std::size_t i = 0; i < t.f.size(); ++i) EXPECT_NEAR(r.f[i] / t.f[i], 1.0, 1e-9);
-  EXPECT_EQ(r.provenance.at("date"), "2026-12-13");
+  EXPECT_EQ(r.provenance, t.provenance);
+  EXPECT_EQ(r.provenance.count("date"), 0u);  // no date is written: code_version identifies the build
+}
+
+// source, resolution, code_version and command are required, each one; any other key, a `date`
+// line included, is accepted and kept as given.
+TEST(SurrogateTable, RequiresTheProvenanceKeysAndKeepsOthers) {
+  const std::vector<std::string> required = {"source", "resolution", "code_version", "command"};
+  EXPECT_EQ(required_provenance_keys(), required);
+  const std::string head = "t_over_r0,w_over_r0,kappa_hat,f\n";
+  std::string grid;
+  for (double k : {0.001, 0.01})
+    for (double t : {0.7, 0.8})
+      for (double w : {0.5, 0.6}) grid += std::to_string(t) + "," + std::to_string(w) + "," + std::to_string(k) + ",3.0\n";
+  for (const auto& missing : required) {
+    std::string prov;
+    for (const auto& key : required)
+      if (key != missing) prov += "# " + key + ": x\n";
+    const std::string msg = expect_input_error(write_text("missing_" + missing + ".csv", prov + head + grid));
+    EXPECT_NE(msg.find("'# " + missing + ":"), std::string::npos) << msg;
+  }
+  const SurrogateTable t = load_surrogate_table(write_text("dated.csv", provenance() + "# date: any value\n" + head + grid));
+  EXPECT_EQ(t.provenance.at("date"), "any value");
 }
 
 TEST(SurrogateTable, RejectsBadFilesNamingLineAndColumn) {
@@ -76,11 +98,11 @@ TEST(SurrogateTable, RejectsBadFilesNamingLineAndColumn) {
   EXPECT_NE(msg.find("provenance"), std::string::npos) << msg;
 
   msg = expect_input_error(write_text("nan.csv", provenance() + head + grid + "0.9,0.5,0.001,abc\n"));
-  EXPECT_NE(msg.find("line 15"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("line 14"), std::string::npos) << msg;
   EXPECT_NE(msg.find("column 'f'"), std::string::npos) << msg;
 
   msg = expect_input_error(write_text("neg.csv", provenance() + head + "0.7,0.5,0.001,-1\n" + grid.substr(grid.find('\n') + 1)));
-  EXPECT_NE(msg.find("line 7 column 'f'"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("line 6 column 'f'"), std::string::npos) << msg;
 
   msg = expect_input_error(write_text("hole.csv", provenance() + head + grid.substr(grid.find('\n') + 1)));
   EXPECT_NE(msg.find("grid incomplete"), std::string::npos) << msg;
@@ -89,10 +111,10 @@ TEST(SurrogateTable, RejectsBadFilesNamingLineAndColumn) {
   EXPECT_NE(msg.find("duplicate"), std::string::npos) << msg;
 
   msg = expect_input_error(write_text("header.csv", provenance() + "t,w,k,f\n" + grid));
-  EXPECT_NE(msg.find("line 6"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("line 5"), std::string::npos) << msg;
 
   msg = expect_input_error(write_text("fields.csv", provenance() + head + "0.7,0.5,0.001\n"));
-  EXPECT_NE(msg.find("line 7"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("line 6"), std::string::npos) << msg;
 }
 
 TEST(SurrogateModel, ReproducesTableNodes) {
@@ -117,12 +139,12 @@ TEST(SurrogateModel, InterpolatesTheStandinBetweenNodes) {
     max_rel = std::max(max_rel, std::abs(m.f(th, wh, kh) / standin_f(th, wh, kh) - 1.0));
   }
   // Requirement: interpolation error well below the 5 % measurement noise the fits assume
-  // (measured 2026-12-13: 0.67 % max over 2000 points, at the tight-pore corner).
+  // (measured: 0.67 % max over 2000 points, at the tight-pore corner).
   EXPECT_LT(max_rel, 1e-2) << "max relative interpolation error " << max_rel;
 }
 
 TEST(SurrogateModel, DoublingGsAndKappaDoublesDpc) {
-  // DESIGN §3: ΔP_c = (G_s/R0) F(T/R0, w/R0, κ/(G_s R0²)).
+  // The scaling law: ΔP_c = (G_s/R0) F(T/R0, w/R0, κ/(G_s R0²)).
   const SurrogateModel m(make_standin_table(), kR0);
   const DesignPoint p{3.2e-6, 2.2e-6, 5e-6, 2e-19};
   const DesignPoint q{3.2e-6, 2.2e-6, 10e-6, 4e-19};
@@ -165,7 +187,7 @@ TEST(SurrogateHoldout, ExactForLogLinearTablesAndSmallForTheStandin) {
     EXPECT_GT(e.n_held_out, 0);
     EXPECT_LT(e.max_rel, 1e-12) << e.axis;
   }
-  // The stand-in at doubled spacing (measured 2026-12-13: max 1.34 %, along w at the tight corner).
+  // The stand-in at doubled spacing (measured: max 1.34 %, along w at the tight corner).
   for (const auto& e : holdout_errors(make_standin_table(), kR0)) EXPECT_LT(e.max_rel, 0.02) << e.axis;
 }
 

@@ -1,4 +1,4 @@
-// Young–Laplace baseline: the DESIGN §6 convention and exact recovery of T_c.
+// Young–Laplace baseline (paper Eq. (1)): its curvature convention and exact recovery of T_c.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -8,7 +8,7 @@
 
 using namespace pcrit::calib;
 
-TEST(YoungLaplace, ConventionGivesTheDesignNotesTension) {
+TEST(YoungLaplace, ConventionGivesTheTensionAtThePapersPoint) {
   // 1/R_a = 2/2.4 + 2/3 = 1.5 µm⁻¹, 1/R_b = 2/3.9 µm⁻¹; ΔP_c = 4.56 Pa ⇒ T_c ≈ 4.6 µN/m.
   const double k = young_laplace_curvature_per_m(3e-6, 2.4e-6, 3.9e-6);
   EXPECT_NEAR(k, (1.5 - 2.0 / 3.9) * 1e6, 1e-6);

@@ -1,4 +1,4 @@
-// The assembled cell-in-funnel system (issue 5) before any step: phases where they belong,
+// The assembled cell-in-funnel system before any step: phases where they belong,
 // the membrane particles carrying the fluid shell they replace, the repulsion range rule.
 #include <gtest/gtest.h>
 

@@ -206,7 +206,7 @@ TEST(MembraneBarrier, NextToASharpEdgeOrVertexPushesEachParticleTowardsItsOwnSid
   // Just outside the tetrahedron's edges and vertices, leaning towards one face (sharp_tetrahedron.hpp):
   // plasma there is on its own side and is pushed away from the closest point with k (r_b − s);
   // cytoplasm there is on the wrong side and is pushed back with k (r_b + s). By the closest face's
-  // normal alone (the barrier before session 31) some plasma was pushed in.
+  // normal alone (a face-normal barrier) some plasma is pushed in.
   const BarrierBox b;
   const double eps = 0.05e-6, k = b.params.stiffness_n_per_m, rc = b.params.range_m;
   const SharpTetrahedron tet(eps);

@@ -1,4 +1,4 @@
-// Funnel signed distance (DESIGN §2): sign and value at known points, the shoulder rule,
+// Funnel signed distance (paper Fig. 3): sign and value at known points, the shoulder rule,
 // periodic wrap, and the seeded fluid volume against the analytic one.
 #include <gtest/gtest.h>
 

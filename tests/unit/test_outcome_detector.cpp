@@ -1,4 +1,4 @@
-// Passed / blocked detection on synthetic trajectories (DESIGN §5).
+// Passed / blocked detection on synthetic trajectories.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -76,12 +76,12 @@ TEST(OutcomeDetector, SlowCreepIsNotBlocked) {
 }
 
 // The blocked window follows the more viscous of the two fluids: a neck creeps at the pace of the
-// cytoplasm flowing through it (session 24: μ_in = 5 μ_out was called blocked while still creeping).
+// cytoplasm flowing through it (with a window in μ_out alone, μ_in = 5 μ_out was called blocked while still creeping).
 TEST(BlockWindow, FollowsTheMoreViscousFluid) {
   Scene s;
   const RunOptions o;
   const double n = o.block_window_over_tau;
-  EXPECT_EQ(n, 100.0);  // session 25: 20 τ called creeping cells blocked (docs/results.md)
+  EXPECT_EQ(n, 100.0);  // 20 τ calls creeping cells blocked (docs/results.md)
   s.fluid.mu_out_pa_s = 1.2e-3;
   const double tau_out = 1.2e-3 * s.membrane.shape.r0_m / s.membrane.gs_n_per_m;
   EXPECT_NEAR(relaxation_time_s(s, 1.2e-3), tau_out, 1e-12 * tau_out);

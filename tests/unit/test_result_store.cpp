@@ -1,4 +1,4 @@
-// The SQLite evaluation cache (issue 6): hit, miss, and key sensitivity.
+// The SQLite evaluation cache: hit, miss, and key sensitivity.
 #include <gtest/gtest.h>
 
 #include <cstdio>

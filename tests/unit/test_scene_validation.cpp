@@ -13,9 +13,9 @@ namespace {
 
 TEST(EvansFung, PaperShapeNumbers) {
   const EvansFungShape s;
-  EXPECT_NEAR(s.max_thickness_m() / 1e-6, 2.566, 0.005);    // DESIGN §3: 2.57 µm
-  EXPECT_NEAR(s.volume_m3() / 1e-18, 93.6, 0.1);            // DESIGN §3: 93.6 µm³ (paper ≈ 92)
-  EXPECT_NEAR(s.area_m2() / 1e-12, 133.5, 0.2);             // DESIGN §3: 133.5 µm² (paper ≈ 132)
+  EXPECT_NEAR(s.max_thickness_m() / 1e-6, 2.566, 0.005);    // Eq. (7): 2.57 µm
+  EXPECT_NEAR(s.volume_m3() / 1e-18, 93.6, 0.1);            // Eq. (7): 93.6 µm³ (paper ≈ 92)
+  EXPECT_NEAR(s.area_m2() / 1e-12, 133.5, 0.2);             // Eq. (7): 133.5 µm² (paper ≈ 132)
 }
 
 TEST(SceneValidation, DefaultSceneIsValid) { EXPECT_NO_THROW(validate_scene(Scene{})); }

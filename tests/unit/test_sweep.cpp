@@ -1,4 +1,4 @@
-// Sweep grids and resumable sweeps over a stand-in model with a known ΔP_c (issue 6).
+// Sweep grids and resumable sweeps over a stand-in model with a known ΔP_c.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -271,7 +271,7 @@ TEST(CriticalPressure, KeyChangesWithRunOptionsAndScene) {
   EXPECT_NE(k, evaluation_key(p, r1));
 }
 
-// A run with the fluid–wall spring at full k from t = 0 is another run (session 12: the ramp flips single
+// A run with the fluid–wall spring at full k from t = 0 is another run (the ramp flips single
 // outcomes inside the threshold band).
 TEST(CriticalPressure, KeyHoldsTheFluidWallSpringRamp) {
   RunOptions ramped, unramped;

@@ -60,6 +60,7 @@ TEST(TableFromStore, RetriedPointsAreTakenFromTheirConvergedResultAndNamed) {
   EXPECT_EQ(t.table.provenance.at("resolution"), "d/R0 = 0.300, bisection tol 0.100");
   EXPECT_NE(t.table.provenance.at("source").find("SPH"), std::string::npos);
   EXPECT_NE(t.table.provenance.at("notes").find("T 4 µm, w 2.4 µm"), std::string::npos);
+  EXPECT_EQ(t.table.provenance.count("date"), 0u);  // code_version identifies the build
 }
 
 // A point left undecided with one retry and rerun with two (t_max, 2 t_max, 4 t_max) belongs to

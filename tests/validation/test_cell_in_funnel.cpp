@@ -1,4 +1,4 @@
-// The coupled run at the coarse resolution the suite can afford (d = 0.3 R0; issue 5).
+// The coupled run at the coarse resolution the suite can afford (d = 0.3 R0).
 //  - Stokes linearity: in the chamber the cell moves with the flow, so its speed is
 //    proportional to ΔP (Re ≪ 1), whatever the density scale (the two runs use different
 //    ones); area, volume and the membrane's seal hold on the way.
@@ -6,9 +6,9 @@
 //    ten times the healthy ΔP_c, and the run stops as soon as that is known; moved sideways by the
 //    rest-state probe, it comes back to rest.
 //  - Passing: at three times the membrane-only ΔP_c of this resolution (≈ 13 Pa,
-//    docs/results.md session 8) the healthy cell goes through the paper's 2.4 µm × 3 µm tip, with
+//    docs/results.md) the healthy cell goes through the paper's 2.4 µm × 3 µm tip, with
 //    area, volume and the seal holding.
-//  - Scaling law (DESIGN §3): doubling G_s, κ and ΔP together (density halved, so Re and Ma
+//  - Scaling law ΔP_c = (G_s/R0) F(T/R0, w/R0, κ̂): doubling G_s, κ and ΔP together (density halved, so Re and Ma
 //    stay) gives the same run in units of τ = μ R0/G_s — same outcome, same blocked position —
 //    so ΔP_c doubles; doubling ΔP alone does not (the control shows the test can fail).
 // (Blocking of the healthy cell takes 10⁵ steps or more at d = 0.15 R0: docs/results.md.)
@@ -22,7 +22,7 @@ namespace pcrit {
 namespace {
 
 // Density scale for Re ≤ 0.1 at the peak particle velocity: Re = 0.34 was measured at
-// 6 Pa with a scale of 60 (2026-12-13), and Re ∝ ρ ΔP in the Stokes regime.
+// 6 Pa with a scale of 60, and Re ∝ ρ ΔP in the Stokes regime.
 Scene coarse_scene(double dp_pa) {
   Scene s;
   s.d_over_r0 = 0.3;
@@ -71,7 +71,7 @@ TEST(CoarseCellRun, RigidCellBlocksAtTheTaper) {
   s.fluid.density_scale = 2.5;  // Re ≤ 0.1 at 50 Pa (0.115 measured at 3.0)
   RunOptions o;
   o.t_max_s = 0.03;
-  // The window of sessions 4–24. Under the 100 τ default (session 25) the blocked cell sits at 50 Pa
+  // 20 τ, not the 100 τ default: under 100 τ the blocked cell sits at 50 Pa
   // five times longer, and the peak-particle Re of that dwell reached 0.31 (density scale 2.5); the
   // Re bound below is for the approach and the stop, which this window covers.
   o.block_window_over_tau = 20.0;
@@ -90,7 +90,7 @@ TEST(CoarseCellRun, AHighPressurePassesThePaperPore) {
   Scene s = coarse_scene(40.0);  // density scale 2.25
   s.fluid.mu_in_pa_s = s.fluid.mu_out_pa_s;  // the 5 × viscous step limit would cost 5 × the steps
   RunOptions o;
-  o.t_max_s = 0.06;  // passed at 0.031 s (2026-12-14)
+  o.t_max_s = 0.06;  // passes at 0.031 s
   CellRun run(s, o);
   const RunSummary r = run.run();
   EXPECT_EQ(r.outcome, Outcome::Passed) << "t_sim " << r.t_sim_s << " s";

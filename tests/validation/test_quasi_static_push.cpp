@@ -1,6 +1,6 @@
 // Quasi-static push (membrane only), coarse mesh: a wide pore passes at a low pressure, a rigid
 // cell blocks at every pressure in range, and the equilibria scale with (G_s, κ, ΔP) as the
-// quasi-static limit requires (DESIGN §3).
+// quasi-static limit requires (ΔP_c = (G_s/R0) F).
 #include <gtest/gtest.h>
 
 #include "solver/critical/quasi_static_evaluator.hpp"
@@ -40,7 +40,7 @@ TEST(QuasiStaticPush, AWidePorePassesAndARigidCellBlocks) {
   EXPECT_EQ(rigid.status, "blocks_at_max");
 }
 
-// DESIGN §3: ΔP_c = (G_s/R0) F(T/R0, w/R0, κ/(G_s R0²)) when k_d, k_v scale with G_s, so doubling
+// Scaling law: ΔP_c = (G_s/R0) F(T/R0, w/R0, κ/(G_s R0²)) when k_d, k_v scale with G_s, so doubling
 // G_s and κ together doubles ΔP_c. The loading step doubles with them (it is part of the path).
 TEST(QuasiStaticPush, DoublingGsAndKappaDoublesTheCriticalPressure) {
   Scene scene;

@@ -25,7 +25,7 @@ FlowResult run_funnel(double dp_pa, double d_over_r0 = 0.3) {
   FlowRunOptions o;
   // Both pressures at the same particle travel: two windows of 20 h at the tip, the first one the
   // start-up transient; shorter windows do not average the packing's fluctuations of Q̄ (± 3 % over
-  // 10–20 ms at this resolution): with 3 windows of 5 h the sections differed by 4 % (session 6).
+  // 10–20 ms at this resolution): with 3 windows of 5 h the sections differ by 4 %.
   o.window_travel_h = 20;
   o.fixed_windows = 2;
   const FlowResult r = run_steady_flow(setup, o, s.fluid.mach_max);
@@ -53,10 +53,10 @@ TEST(SphFunnelFlow, StokesLinearityAndMassConservation) {
     // No particle shoots off: the fastest particle at any sample stays near the window's typical
     // peak (before the mirror-ratio cap: 30 × at d = 0.2 R0, up to 18 × here).
     EXPECT_LT(r->peak_speed_m_per_s, 1.5 * r->max_velocity_m_per_s);
-    // Mass conservation: every section carries the mean flux within 1 % (issue 4), and the
-    // flux's own standard error is below that. Loosened in session 6 from 0.5 % to 1 %: with the
-    // quadratic wall and δ-SPH the last window's s.e. here is 0.55–0.75 % (the packing's Q̄
-    // fluctuations at 3 particles across T; 0.3–0.5 % with session 5's linear wall). The sections
+    // Mass conservation: every section carries the mean flux within 1 %, and the flux's own
+    // standard error is below that. 1 %, not 0.5 %: with the quadratic wall and δ-SPH the last
+    // window's s.e. here is 0.55–0.75 % (the packing's Q̄ fluctuations at 3 particles across T;
+    // 0.3–0.5 % with the linear wall). The sections
     // fluctuate with Q̄, so their comparison with the same window's mean is not limited by it.
     EXPECT_LT(r->flow_rate_sem_m3_per_s, 0.01 * r->flow_rate_m3_per_s);
     for (double q : r->section_flow_rates_m3_per_s)

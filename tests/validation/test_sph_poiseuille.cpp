@@ -1,5 +1,5 @@
 // Body-force-driven Poiseuille flow against the exact solutions (plane: parabola; duct:
-// White 2006 series), at 5 and 10 particles across the thickness. The bound is
+// White 2006 series), at 5 and 10 particles across the thickness. The bound is
 // ≤ 3 % at 10 across, decreasing with resolution; 20 across is in tests/slow.
 #include <gtest/gtest.h>
 
@@ -44,9 +44,9 @@ TEST(SphPoiseuille, DuctLinearWallAtFiveAcross) {
 
 TEST(SphPoiseuille, ADisorderedPackingFlowsLikeTheLattice) {
   // Fluid particles shifted by up to ±0.3 d per axis, as the funnel's converging flow leaves
-  // them. Without density diffusion the shear compressed this packing (the standard divergence
-  // is not exact for a shear flow on it) and the pressure that built up slowed the duct by
-  // 12 % against the lattice run (session 5); with δ-SPH (Antuono et al. 2010) it is −0.25 %.
+  // them. Without density diffusion the shear compresses this packing (the standard divergence
+  // is not exact for a shear flow on it) and the pressure that builds up slows the duct by
+  // 12 % against the lattice run; with δ-SPH (Antuono et al. 2010) it is −0.25 %.
   const auto lattice = run_channel_case(true, 10, WallVelocity::Linear);
   const auto disordered = run_channel_case(true, 10, WallVelocity::Linear, 1e-4, 0.6);
   EXPECT_LT(std::abs(disordered.q_sim / lattice.q_sim - 1), 0.01);
