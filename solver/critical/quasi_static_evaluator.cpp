@@ -55,7 +55,8 @@ class QuasiStaticEvaluator : public OutcomeEvaluator {
 }  // namespace
 
 nlohmann::json to_json(const QuasiStaticOptions& o) {
-  return {{"wall", {{"range_over_d", o.wall.range_over_d},
+  return {{"solver", to_string(o.solver)},
+          {"wall", {{"range_over_d", o.wall.range_over_d},
                     {"max_range_m", o.wall.max_range_m},
                     {"min_range_over_d", o.wall.min_range_over_d},
                     {"stiffness_over_ks", o.wall.stiffness_over_ks},
@@ -67,7 +68,8 @@ nlohmann::json to_json(const QuasiStaticOptions& o) {
           {"max_evaluations", o.max_evaluations},
           {"stall_window", o.stall_window},
           {"stall_over_d", o.stall_over_d},
-          {"dp_step_pa", o.dp_step_pa}};
+          {"dp_step_pa", o.dp_step_pa},
+          {"seal_softness_over_d", o.seal_softness_over_d}};
 }
 
 EvaluatorFactory quasi_static_evaluator_factory(const QuasiStaticEvaluatorOptions& options) {

@@ -3,6 +3,7 @@
 #include <nlopt.hpp>
 
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace pcrit {
@@ -14,8 +15,9 @@ struct Problem {
   EquilibriumSettings s;
   mutable Vec3List x, f;
   mutable int evaluations = 0;
-  mutable bool converged = false, nonfinite = false;
+  mutable bool converged = false, nonfinite = false, stopped = false;
   mutable double residual = 0.0;
+  mutable double lowest = std::numeric_limits<double>::infinity();
   mutable std::vector<double> solution;
 
   double operator()(const std::vector<double>& y, std::vector<double>& grad) const {
@@ -36,6 +38,13 @@ struct Problem {
     }
     if (residual < s.residual_tol_n) {
       converged = true;
+      solution = y;
+      throw nlopt::forced_stop();
+    }
+    const bool lowest_so_far = e <= lowest;
+    if (lowest_so_far) lowest = e;
+    if (s.stop_when && lowest_so_far && s.stop_when(x)) {
+      stopped = true;
       solution = y;
       throw nlopt::forced_stop();
     }
@@ -61,7 +70,7 @@ Equilibrium solve_equilibrium(const PotentialAndForces& potential, const Vec3Lis
     for (int c = 0; c < 3; ++c) y[3 * i + c] = x0[i][c] / s.length_scale_m;
   // L-BFGS restarts from its current point when it stops on its own criteria (ftol, xtol)
   // before the residual test is met.
-  while (!prob.converged && !prob.nonfinite && prob.evaluations < s.max_evaluations) {
+  while (!prob.converged && !prob.nonfinite && !prob.stopped && prob.evaluations < s.max_evaluations) {
     nlopt::opt opt(nlopt::LD_LBFGS, static_cast<unsigned>(3 * n));
     opt.set_min_objective(objective, &prob);
     opt.set_vector_storage(20);
@@ -76,14 +85,15 @@ Equilibrium solve_equilibrium(const PotentialAndForces& potential, const Vec3Lis
     } catch (const nlopt::roundoff_limited&) {
     } catch (const std::runtime_error&) {  // generic NLopt failure: restart or give up below
     }
-    if (prob.evaluations - before < 3 && !prob.converged) break;  // no progress possible
+    if (prob.evaluations - before < 3 && !prob.converged && !prob.stopped) break;  // no progress possible
   }
   Equilibrium out;
-  const std::vector<double>& yb = prob.converged ? prob.solution : y;
+  const std::vector<double>& yb = prob.converged || prob.stopped ? prob.solution : y;
   out.x_m.resize(n);
   for (size_t i = 0; i < n; ++i) out.x_m[i] = s.length_scale_m * Vec3(yb[3 * i], yb[3 * i + 1], yb[3 * i + 2]);
   out.converged = prob.converged;
   out.nonfinite = prob.nonfinite;
+  out.stopped = prob.stopped;
   out.evaluations = prob.evaluations;
   out.residual_n = prob.residual;
   return out;

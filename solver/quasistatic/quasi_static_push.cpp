@@ -7,10 +7,13 @@
 
 #include "solver/common/errors.hpp"
 #include "solver/common/interrupt.hpp"
+#include "solver/membrane/equilibrium.hpp"
 #include "solver/membrane/stretch.hpp"
 #include "solver/quasistatic/upstream_volume.hpp"
 
 namespace pcrit {
+
+const char* to_string(EquilibriumSolver s) { return s == EquilibriumSolver::Fire ? "fire" : "lbfgs"; }
 
 const char* to_string(QuasiStaticOutcome o) {
   switch (o) {
@@ -37,7 +40,9 @@ QuasiStaticPush::QuasiStaticPush(const Scene& scene, const QuasiStaticOptions& o
     : funnel_(scene.geometry),
       model_(build_evans_fung_mesh(scene.membrane.shape, scene.spacing_m()), scene.membrane),
       o_(o),
-      d_(scene.spacing_m()) {
+      d_(scene.spacing_m()),
+      sealed_(funnel_, SealedPressureParams{o.wall.range_m(d_), o.seal_margin_over_d * d_, d_, o.step_width_over_d * d_,
+                                            o.seal_softness_over_d * d_}) {
   // The unloaded equilibrium, lying flat, centred in the chamber (as the coupled run starts).
   start_ = relaxed_shape_m(model_);
   for (auto& p : start_) p += Vec3(funnel_.chamber_centre_x_m(), 0, 0);
@@ -73,6 +78,11 @@ double QuasiStaticPush::contact_weight(const Vec3& p) const {
 }
 
 std::optional<double> QuasiStaticPush::seal_x_m(const Vec3List& x) const {
+  if (o_.solver == EquilibriumSolver::Lbfgs) {
+    double s = 0.0;
+    if (!sealed_.seal_m(x, s)) return std::nullopt;
+    return s;
+  }
   // Per side, the most downstream contact, a vertex counted back by (1 − weight) · 2d so that
   // the seal moves continuously as contacts come and go; the seal needs both sides.
   const double lowest = std::numeric_limits<double>::lowest();
@@ -88,6 +98,55 @@ std::optional<double> QuasiStaticPush::seal_x_m(const Vec3List& x) const {
 }
 
 QuasiStaticState QuasiStaticPush::solve(double dp_pa, const Vec3List& x0, double budget_factor) const {
+  return o_.solver == EquilibriumSolver::Fire ? relax_fire(dp_pa, x0, budget_factor)
+                                              : minimise_sealed_potential(dp_pa, x0, budget_factor);
+}
+
+QuasiStaticState QuasiStaticPush::minimise_sealed_potential(double dp_pa, const Vec3List& x0, double budget_factor) const {
+  const MembraneMesh& mesh = model_.mesh();
+  WallRepulsionParams wall = wall_;
+  wall.stiffness_n_per_m = o_.wall.stiffness_n_per_m(model_.params().ks_n_per_m(), dp_pa, d_, wall.range_m);
+  const WallRepulsion repulsion(funnel_, wall);
+  const double tip = funnel_.tip_x_m();
+  const double gs = model_.params().gs_n_per_m;
+  const double unplugged = o_.unplugged_volume_fraction * model_.rest_volume_m3();
+
+  QuasiStaticState s;
+  s.dp_pa = dp_pa;
+  double seal = 0.0, loaded = 0.0;
+  const double no_seal = -funnel_.length_m();  // SealedPressure's line when a side has no contact
+  // Π(x) = E_m + E_wall + Π_p: f = −∇Π exactly.
+  const PotentialAndForces potential = [&](const Vec3List& x, Vec3List& f) {
+    double e = model_.forces(x, f);
+    e += repulsion(x, f);
+    return e + sealed_(mesh, dp_pa, x, f, &seal, &loaded);
+  };
+  EquilibriumSettings es;
+  es.residual_tol_n = o_.residual_over_gs_d * gs * d_;
+  es.length_scale_m = d_;
+  es.energy_scale_j = gs * d_ * d_;
+  es.max_evaluations = static_cast<int>(budget_factor * o_.max_evaluations);
+  // Passed: the whole cell downstream of the tip, or its front past the tip and (nearly) all of it
+  // past its seal: it no longer plugs the pore, and the flow it held back carries it on.
+  es.stop_when = [&](const Vec3List& x) {
+    throw_if_interrupted();
+    return min_x(x) > tip || (seal > no_seal && max_x(x) > tip && loaded < unplugged);
+  };
+  const Equilibrium eq = solve_equilibrium(potential, x0, es);
+  if (eq.nonfinite) throw NumericalError("quasi-static-finite", eq.evaluations, "the potential or a force is not finite");
+  s.x_m = eq.x_m;
+  s.evaluations = eq.evaluations;
+  double s_final = 0.0;
+  const bool sealed = sealed_.seal_m(s.x_m, s_final);
+  s.outcome = eq.stopped ? QuasiStaticOutcome::Passed
+              : eq.converged && sealed ? QuasiStaticOutcome::Blocked
+                                       : QuasiStaticOutcome::Undecided;
+  s.seal_x_m = sealed ? s_final : std::numeric_limits<double>::quiet_NaN();
+  describe(s, repulsion);
+  return s;
+}
+
+QuasiStaticState QuasiStaticPush::relax_fire(double dp_pa, const Vec3List& x0, double budget_factor) const {
   const MembraneMesh& mesh = model_.mesh();
   const size_t n = x0.size();
   WallRepulsionParams wall = wall_;
@@ -193,6 +252,13 @@ QuasiStaticState QuasiStaticPush::solve(double dp_pa, const Vec3List& x0, double
     if (!std::isfinite(r)) throw NumericalError("quasi-static-finite", s.evaluations, "a force is not finite");
   }
   s.seal_x_m = seal.value_or(std::numeric_limits<double>::quiet_NaN());
+  describe(s, repulsion);
+  return s;
+}
+
+void QuasiStaticPush::describe(QuasiStaticState& s, const WallRepulsion& repulsion) const {
+  const MembraneMesh& mesh = model_.mesh();
+  const double tip = funnel_.tip_x_m();
   s.front_x_m = max_x(s.x_m);
   s.rear_x_m = min_x(s.x_m);
   s.upstream_volume_fraction = upstream_volume_m3(mesh, s.x_m, tip, 1e-3 * d_) / model_.volume_m3(s.x_m);
@@ -205,7 +271,6 @@ QuasiStaticState QuasiStaticPush::solve(double dp_pa, const Vec3List& x0, double
   }
   s.area_change = model_.area_m2(s.x_m) / model_.rest_area_m2() - 1.0;
   s.volume_change = model_.volume_m3(s.x_m) / model_.rest_volume_m3() - 1.0;
-  return s;
 }
 
 }  // namespace pcrit

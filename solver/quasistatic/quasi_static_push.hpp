@@ -6,12 +6,11 @@
 // The fluid is replaced by the pressure field of a cell that plugs the channel: upstream of the
 // seal the plasma is at ΔP, downstream at 0, the cytoplasm's pressure is the volume penalty's.
 // The seal x_s is the most downstream point at which the membrane touches both side walls
-// (side gap < r_c + seal margin: a film thinner than that is taken not to drain); it is re-read
-// from the shape at every step, so the load −ΔP ∇V_up(x_s) (upstream_volume.hpp) follows the
-// cell and is not conservative. At a given ΔP the membrane (E_m + wall repulsion + load) is
-// relaxed with FIRE until the largest vertex force is below the tolerance or the cell stops
-// moving (blocked) or the whole cell is downstream of the tip, or past the tip and no longer
-// plugging it (passed). ΔP is raised in steps from the previous equilibrium (quasi-static
+// (side gap < r_c + seal margin: a film thinner than that is taken not to drain). At a given ΔP
+// the membrane (E_m + wall repulsion + the load −ΔP ∇V_up(x_s), upstream_volume.hpp) is brought to
+// an equilibrium (EquilibriumSolver below): blocked when one is found with the cell still
+// plugging the pore; passed when the whole cell is downstream of the tip, or past the tip and no
+// longer plugging it. ΔP is raised in steps from the previous equilibrium (quasi-static
 // loading, solver/critical/quasi_static_evaluator.hpp) and ΔP_c found by the same bracketed
 // bisection as for the coupled run.
 #include <optional>
@@ -21,18 +20,32 @@
 #include "solver/coupling/wall_repulsion.hpp"
 #include "solver/geometry/funnel.hpp"
 #include "solver/membrane/membrane_model.hpp"
+#include "solver/quasistatic/sealed_pressure.hpp"
 #include "solver/scene/scene.hpp"
 
 namespace pcrit {
 
+// How an equilibrium at one ΔP is found.
+//  Lbfgs: minimise one potential, E_m + E_wall + Π_p with the sealed-pressure work Π_p of
+//         sealed_pressure.hpp (the seal a smooth function of the shape, the contact weight from the
+//         continuous distance to the side walls), by NLopt L-BFGS with analytic gradients. A blocked
+//         state is a local minimum: the static threshold is where the loading path loses it.
+//  Fire:  damped dynamics with the seal re-read from the shape at every step (a follower load),
+//         the contact weight from the funnel's half-width at the vertex's x; kept as the reference
+//         the static threshold is checked against.
+enum class EquilibriumSolver { Lbfgs, Fire };
+const char* to_string(EquilibriumSolver s);
+
 struct QuasiStaticOptions {
+  EquilibriumSolver solver = EquilibriumSolver::Fire;
   MembraneWallRule wall;                // same rule and defaults as the coupled run
   double seal_margin_over_d = 0.25;     // side gap counted as sealed: r_c + margin
   double step_width_over_d = 0.25;      // smoothing of the pressure step (upstream_volume.hpp)
   double residual_over_gs_d = 1e-3;     // equilibrium: largest vertex residual < this · G_s d
   double unplugged_volume_fraction = 0.01;  // passed also when the front is past the tip and
                                             //   less than this part of V lies upstream of the seal
-  int max_evaluations = 300000;         // FIRE steps per ΔP; more: "undecided" (still creeping)
+  int max_evaluations = 300000;         // FIRE steps or L-BFGS evaluations per ΔP; more: "undecided"
+  double seal_softness_over_d = 0.05;   // L-BFGS: of the smooth max/min that define the seal
   int stall_window = 50000;             // blocked also when the centroid moves less than
   double stall_over_d = 0.01;           //   stall_over_d · d over stall_window FIRE steps
   double dp_step_pa = 0.5;              // loading increment (quasi_static_evaluator.hpp)
@@ -68,19 +81,25 @@ class QuasiStaticPush {
 
   // Seal x_s of a shape (none if the membrane does not touch both side walls).
   std::optional<double> seal_x_m(const Vec3List& x) const;
-  // 1 where a vertex touches a side wall (within r_c), 0 beyond r_c + seal margin.
+  // FIRE's contact weight: 1 where a vertex touches a side wall (within r_c), 0 beyond r_c + seal
+  // margin, from the half-width at its x (the L-BFGS seal's is SealedPressure::contact_weight).
   double contact_weight(const Vec3& p) const;
   const Funnel& funnel() const { return funnel_; }
   const MembraneModel& membrane() const { return model_; }
   double wall_range_m() const { return wall_.range_m; }
 
  private:
+  QuasiStaticState relax_fire(double dp_pa, const Vec3List& x0_m, double budget_factor) const;
+  QuasiStaticState minimise_sealed_potential(double dp_pa, const Vec3List& x0_m, double budget_factor) const;
+  void describe(QuasiStaticState& s, const WallRepulsion& repulsion) const;  // the summary fields
+
   Funnel funnel_;
   MembraneModel model_;
   QuasiStaticOptions o_;
   double d_;
   WallRepulsionParams wall_;  // stiffness set per ΔP
   Vec3List start_;
+  SealedPressure sealed_;
 };
 
 }  // namespace pcrit

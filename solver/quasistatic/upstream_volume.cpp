@@ -16,8 +16,10 @@ double phi_prime(double x, double xs, double w) {
 }
 }  // namespace
 
-double upstream_volume_m3(const MembraneMesh& mesh, const Vec3List& x, double xs, double w, Vec3List* grad) {
+double upstream_volume_m3(const MembraneMesh& mesh, const Vec3List& x, double xs, double w, Vec3List* grad,
+                          double* d_dxs) {
   if (grad) grad->assign(x.size(), Vec3::Zero());
+  if (d_dxs) *d_dxs = 0.0;
   const Vec3 ex(1, 0, 0);
   double v = 0.0;
   for (const auto& t : mesh.triangles) {
@@ -26,6 +28,7 @@ double upstream_volume_m3(const MembraneMesh& mesh, const Vec3List& x, double xs
     const double xc = (a.x() + b.x() + c.x()) / 3.0;
     const double ph = phi(xc, xs, w);
     v += ph * nx;
+    if (d_dxs) *d_dxs += (1.0 - phi_prime(xc, xs, w)) * nx;  // ∂φ/∂x_s = 1 − σ((x_s − x)/w)
     if (grad) {
       // ∂(φ n_x)/∂a = φ'/3 · n_x e_x + φ · ½ (b − c) × e_x, and cyclically.
       const Vec3 common = phi_prime(xc, xs, w) / 3.0 * nx * ex;

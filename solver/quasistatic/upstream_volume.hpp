@@ -11,8 +11,9 @@
 
 namespace pcrit {
 
-// Returns V_up [m³]; when grad is non-null it is resized and filled with ∂V_up/∂x_k [m²].
+// Returns V_up [m³]; when grad is non-null it is resized and filled with ∂V_up/∂x_k [m²], and
+// d_dxs with ∂V_up/∂x_s [m²] (the cell's smoothed cross-section at the plane).
 double upstream_volume_m3(const MembraneMesh& mesh, const Vec3List& x, double x_s_m, double width_m,
-                          Vec3List* grad = nullptr);
+                          Vec3List* grad = nullptr, double* d_dxs = nullptr);
 
 }  // namespace pcrit

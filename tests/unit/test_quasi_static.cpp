@@ -7,6 +7,7 @@
 
 #include "solver/membrane/mesh.hpp"
 #include "solver/quasistatic/quasi_static_push.hpp"
+#include "solver/quasistatic/sealed_pressure.hpp"
 #include "solver/quasistatic/upstream_volume.hpp"
 
 using namespace pcrit;
@@ -81,3 +82,75 @@ TEST(QuasiStaticPush, StartsTouchingBothSideWallsAndRestsAtZeroPressure) {
   EXPECT_LT(s.max_strain, 0.05);  // the relaxed shape's own strain (flat bending reference) and the touch
 }
 
+
+// The sealed-pressure work Π_p (sealed_pressure.hpp): its force is −∇Π_p by central differences, for
+// a cell squeezed into the taper with vertices rounding the tip's corner (where the seal is clamped
+// to the tip and the contact weights change fastest).
+TEST(SealedPressure, ForceIsMinusTheGradientOfItsPotential) {
+  Scene scene;
+  scene.d_over_r0 = 0.3;
+  QuasiStaticOptions o;
+  o.solver = EquilibriumSolver::Lbfgs;
+  const QuasiStaticPush push(scene, o);
+  const Funnel& funnel = push.funnel();
+  const double d = scene.spacing_m(), rc = push.wall_range_m();
+  const SealedPressure sealed(funnel, SealedPressureParams{rc, 0.25 * d, d, 0.25 * d, 0.05 * d});
+  // A loaded equilibrium near the threshold: its front is past the tip and its seal at the tip.
+  Vec3List x = push.start_m();
+  for (double dp = 2.0; dp <= 16.0; dp += 2.0) {
+    const QuasiStaticState s = push.solve(dp, x);
+    ASSERT_EQ(s.outcome, QuasiStaticOutcome::Blocked) << dp;
+    x = s.x_m;
+  }
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (auto& p : x) p += 0.02 * d * Vec3(u(rng), u(rng), u(rng));
+  double front = -1e9;
+  for (const auto& p : x) front = std::max(front, p.x());
+  EXPECT_GT(front, funnel.tip_x_m());
+  double seal = 0;
+  ASSERT_TRUE(sealed.seal_m(x, seal));
+  EXPECT_LE(seal, funnel.tip_x_m());
+  EXPECT_GT(seal, funnel.tip_x_m() - 2 * d);
+  const double dp = 10.0;
+  Vec3List f(x.size(), Vec3::Zero());
+  sealed(push.membrane().mesh(), dp, x, f);
+  const double eps = 1e-5 * d;
+  Vec3List scratch(x.size());
+  auto energy = [&](const Vec3List& y) {
+    std::fill(scratch.begin(), scratch.end(), Vec3::Zero());
+    return sealed(push.membrane().mesh(), dp, y, scratch);
+  };
+  double worst = 0, scale = 0;
+  for (size_t k = 0; k < x.size(); ++k)
+    for (int c = 0; c < 3; ++c) {
+      Vec3List xp = x, xm = x;
+      xp[k][c] += eps;
+      xm[k][c] -= eps;
+      const double fd = -(energy(xp) - energy(xm)) / (2 * eps);
+      worst = std::max(worst, std::abs(fd - f[k][c]));
+      scale = std::max(scale, std::abs(f[k][c]));
+    }
+  EXPECT_GT(scale, 0.0);
+  EXPECT_LT(worst, 1e-5 * scale);
+}
+
+// V_ch is the integral of A_ch: dV_ch/ds by central differences equals the returned area, across the
+// tip's kink and beyond the grid.
+TEST(SealedPressure, ChannelVolumeIsTheIntegralOfItsArea) {
+  Scene scene;
+  scene.d_over_r0 = 0.3;
+  const Funnel funnel(scene.geometry);
+  const double d = scene.spacing_m();
+  const SealedPressure sealed(funnel, SealedPressureParams{0.1e-6, 0.25 * d, d, 0.25 * d, 0.05 * d});
+  for (double s : {-30e-6, 5e-6, 12.3e-6, 20e-6, 23.99e-6, 24.01e-6, 30e-6, 60e-6}) {
+    double a = 0;
+    sealed.channel_volume_m3(s, &a);
+    const double h = 1e-9;
+    const double fd = (sealed.channel_volume_m3(s + h) - sealed.channel_volume_m3(s - h)) / (2 * h);
+    EXPECT_NEAR(fd, a, 1e-6 * std::max(a, 1e-12)) << "s = " << s;
+  }
+  double a_tip = 0;
+  sealed.channel_volume_m3(funnel.tip_x_m() + 1e-6, &a_tip);  // past the tip: the tip's section
+  EXPECT_NEAR(a_tip, 2 * (0.5 * funnel.tip_width_m() - 0.1e-6) * (funnel.thickness_m() - 0.2e-6), 1e-18);
+}

@@ -86,3 +86,28 @@ TEST(QuasiStaticPush, DoublingModuliAndPressureGivesTheSameEquilibrium) {
   EXPECT_LT(worst, 1e-2 * d);
   EXPECT_GT(control.front_x_m - b.front_x_m, 0.5 * d) << "doubling ΔP alone must push the cell on";
 }
+
+// The same scaling law for the static threshold of the sealed-pressure potential (L-BFGS), where it is
+// exact to the bisection's tolerance: every term of Π scales with (G_s, κ, ΔP).
+TEST(QuasiStaticPush, TheStaticThresholdDoublesWithGsAndKappa) {
+  Scene scene;
+  scene.d_over_r0 = 0.3;
+  const double tol = 1e-3;
+  auto threshold = [&](double scale) {
+    Scene s = scene;
+    s.membrane.gs_n_per_m *= scale;
+    s.membrane.kappa_j *= scale;
+    CriticalOptions c;
+    c.bisection.max_dp_pa = 200.0 * scale;
+    c.bisection.rel_tol = tol;
+    QuasiStaticEvaluatorOptions q;
+    q.push = coarse_options();
+    q.push.solver = EquilibriumSolver::Lbfgs;
+    q.push.dp_step_pa *= scale;
+    return critical_pressure(s, c, quasi_static_evaluator_factory(q));
+  };
+  const CriticalResult base = threshold(1.0), doubled = threshold(2.0);
+  ASSERT_EQ(base.status, "converged");
+  ASSERT_EQ(doubled.status, "converged");
+  EXPECT_NEAR(doubled.dp_c_pa / base.dp_c_pa, 2.0, 2.0 * tol) << base.dp_c_pa << " → " << doubled.dp_c_pa;
+}
