@@ -8,7 +8,7 @@ set palette rgbformulae 33,13,10
 set xlabel 'channel thickness T [µm]'
 set ylabel 'narrowest width w [µm]'
 set cblabel 'separation S'
-set title 'Separation of G_s = 5.3 vs 16 µN/m (CV 0.1, step 0.3 Pa); grey: stiff μ+2σ > 30 Pa'
+set title 'Separation of G_s = 5.3 vs 16 µN/m (CV 0.1, step 0.3 Pa); grey: stiff μ+2σ > 30 Pa or censored'
 set xrange [2.6:4]
 set yrange [1.7:3.2]
 splot 'docs/img/calibration_design_quasi_static.png.dat' using 1:2:($4 > 0 ? $3 : 1/0) with pm3d notitle, '' using 1:2:($4 > 0 ? 1/0 : 5.82762) with points pt 5 ps 0.5 lc rgb 'grey' notitle, '-' using 1:2:3 with points pt 3 ps 3 lw 3 lc rgb 'black' title 'optimum'

@@ -1,0 +1,34 @@
+#!/usr/bin/env bash
+# Static threshold of the sealed-pressure potential (L-BFGS) against the mesh spacing d/R0, at the paper's point and a tight and a loose pore.
+# Usage: bench/static_threshold_ladder.sh ["D1 D2 …"] → docs/data/static_threshold_ladder.csv
+# (columns t_um,w_um,d_over_r0,dp_c_pa,bracket_lo_pa,bracket_hi_pa,wall_s; one thread, tol 1e-3, 2 Pa loading steps).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+ds=${1:-"0.3 0.25 0.2 0.15 0.12 0.1 0.08"}
+points=${POINTS:-"3.0:2.4 3.0:1.8 3.6:3.0"}
+out=build/static_threshold_ladder
+csv=docs/data/static_threshold_ladder.csv
+mkdir -p "$out" docs/data
+echo "t_um,w_um,d_over_r0,dp_c_pa,bracket_lo_pa,bracket_hi_pa,wall_s" > "$csv"
+for p in $points; do
+  t=${p%%:*}; w=${p#*:}
+  for d in $ds; do
+    json=$out/t${t}_w${w}_d$d.json
+    rm -f "$json"
+    OMP_NUM_THREADS=${OMP_NUM_THREADS:-1} ./build/pcrit critical --config data/scenes/wu2015.toml --method quasi-static \
+      --equilibrium-solver lbfgs --dp-step-pa 2 --tol 1e-3 --no-cache --t-um "$t" --w-um "$w" --d-over-r0 "$d" \
+      --json "$json" > /dev/null || echo "static_threshold_ladder: T $t, w $w, d $d: pcrit exited with status $?" >&2
+    python3 - "$json" "$t" "$w" "$d" >> "$csv" <<'PY'
+import json, sys
+path, t, w, d = sys.argv[1:]
+try:
+    j = json.load(open(path))
+except (OSError, ValueError):  # no result (see the message above)
+    j = {}
+num = lambda x: "" if x is None else repr(x)
+lo, hi = (j.get("bracket_pa") or [None, None])[:2]
+print(",".join([t, w, d, num(j.get("dp_c_pa")), num(lo), num(hi), num(j.get("wall_s"))]))
+PY
+    tail -1 "$csv"
+  done
+done
