@@ -2,7 +2,9 @@
 // of a sphere and against finite differences; the start state and the seal.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <functional>
 #include <random>
 
 #include "solver/membrane/mesh.hpp"
@@ -22,6 +24,22 @@ MembraneMesh sphere(double r_m, double edge_m) {
   s.c1_m = 0;
   s.c2_m = 0;
   return build_evans_fung_mesh(s, edge_m);
+}
+
+// Largest |central difference of e − grad| over every coordinate of x (step eps), and the largest |grad|.
+struct GradientError { double worst = 0, scale = 0; };
+GradientError central_difference_error(const std::function<double(const Vec3List&)>& e, const Vec3List& x,
+                                       const Vec3List& grad, double eps) {
+  GradientError r;
+  for (size_t k = 0; k < x.size(); ++k)
+    for (int c = 0; c < 3; ++c) {
+      Vec3List xp = x, xm = x;
+      xp[k][c] += eps;
+      xm[k][c] -= eps;
+      r.worst = std::max(r.worst, std::abs((e(xp) - e(xm)) / (2 * eps) - grad[k][c]));
+      r.scale = std::max(r.scale, std::abs(grad[k][c]));
+    }
+  return r;
 }
 
 }  // namespace
@@ -51,17 +69,9 @@ TEST(UpstreamVolume, GradientMatchesFiniteDifferences) {
   const double xs = 0.4e-6, w = 0.3e-6, eps = 1e-11;
   Vec3List g;
   upstream_volume_m3(m, x, xs, w, &g);
-  double worst = 0, scale = 0;
-  for (size_t k = 0; k < x.size(); ++k)
-    for (int c = 0; c < 3; ++c) {
-      Vec3List xp = x, xm = x;
-      xp[k][c] += eps;
-      xm[k][c] -= eps;
-      const double fd = (upstream_volume_m3(m, xp, xs, w) - upstream_volume_m3(m, xm, xs, w)) / (2 * eps);
-      worst = std::max(worst, std::abs(fd - g[k][c]));
-      scale = std::max(scale, std::abs(g[k][c]));
-    }
-  EXPECT_LT(worst, 1e-6 * scale);
+  const GradientError err =
+      central_difference_error([&](const Vec3List& y) { return upstream_volume_m3(m, y, xs, w); }, x, g, eps);
+  EXPECT_LT(err.worst, 1e-6 * err.scale);
 }
 
 TEST(QuasiStaticPush, StartsTouchingBothSideWallsAndRestsAtZeroPressure) {
@@ -121,18 +131,11 @@ TEST(SealedPressure, ForceIsMinusTheGradientOfItsPotential) {
     std::fill(scratch.begin(), scratch.end(), Vec3::Zero());
     return sealed(push.membrane().mesh(), dp, y, scratch);
   };
-  double worst = 0, scale = 0;
-  for (size_t k = 0; k < x.size(); ++k)
-    for (int c = 0; c < 3; ++c) {
-      Vec3List xp = x, xm = x;
-      xp[k][c] += eps;
-      xm[k][c] -= eps;
-      const double fd = -(energy(xp) - energy(xm)) / (2 * eps);
-      worst = std::max(worst, std::abs(fd - f[k][c]));
-      scale = std::max(scale, std::abs(f[k][c]));
-    }
-  EXPECT_GT(scale, 0.0);
-  EXPECT_LT(worst, 1e-5 * scale);
+  Vec3List grad(f.size());
+  for (size_t k = 0; k < f.size(); ++k) grad[k] = -f[k];
+  const GradientError err = central_difference_error(energy, x, grad, eps);
+  EXPECT_GT(err.scale, 0.0);
+  EXPECT_LT(err.worst, 1e-5 * err.scale);
 }
 
 // V_ch is the integral of A_ch: dV_ch/ds by central differences equals the returned area, across the
