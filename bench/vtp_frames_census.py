@@ -9,7 +9,7 @@ in / downstream of the neck (tip ± NECK), their mean pressure, and the membrane
 Given DP_PA (the run's ΔP = ρ g L), also the drop of the reduced pressure p − ρ g x across the cell, from the
 plasma within 4 µm of its rear to that within 4 µm of its front: the body force on every particle is the same
 as a drop ΔP of the reduced pressure across the periodic unit, so a cell that seals the pore holds all of ΔP
-as a reduced-pressure drop, and a leak past it holds less (docs/model.md, "Driving").
+as a reduced-pressure drop, and a leak past it holds less (docs/model.md, "SPH fluid").
 """
 import os
 import statistics

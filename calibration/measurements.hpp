@@ -24,7 +24,7 @@ std::vector<std::pair<std::string, std::vector<Measurement>>> group_measurements
 
 // Each σ_i replaced by √(σ_i² + (cv · ΔP_i)²): a relative model error added in quadrature, so that
 // fitted intervals include the model's own uncertainty (for the coupled SPH table, the threshold
-// band: docs/model.md, "What ΔP_c means for the coupled model"). cv = 0 returns the data unchanged.
+// band: docs/model.md, "ΔP_c from coupled runs"). cv = 0 returns the data unchanged.
 std::vector<Measurement> with_relative_model_error(std::vector<Measurement> data, double cv);
 
 // Writes the same format (used by tests and to produce synthetic examples).

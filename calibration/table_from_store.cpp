@@ -32,7 +32,7 @@ std::string label(const json& scene) {
 //
 // The membrane sub-step's safety factor is the integrator's accuracy, not the model: a point
 // whose runs trip a guard at the default (0.5 · 2/ω_max) may be rerun with a finer sub-step
-// (docs/model.md, "Two ways to a table"). It is compared apart (sub_step_safety()): finer
+// (docs/model.md, "Surrogate tables"). It is compared apart (sub_step_safety()): finer
 // than most points is named, coarser is refused.
 const json::json_pointer kSubstepSafety("/run/run/substep_safety");
 

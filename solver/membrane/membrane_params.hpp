@@ -1,5 +1,5 @@
 #pragma once
-// Membrane constants of the particle–spring model (paper Eqs. (2)–(5); docs/model.md, "Membrane"). SI units.
+// Membrane constants of the particle–spring model (paper Eqs. (2)–(5); docs/model.md, "The cell"). SI units.
 #include "solver/membrane/evans_fung.hpp"
 
 namespace pcrit {

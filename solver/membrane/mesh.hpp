@@ -1,6 +1,6 @@
 #pragma once
 // Triangulated cell membrane: a geodesic icosphere mapped onto the Evans–Fung shape,
-// Eq. (7), and relaxed on that surface for even edge lengths (docs/model.md, "Mesh"). The cell's
+// Eq. (7), and relaxed on that surface for even edge lengths (docs/model.md, "Shape and mesh"). The cell's
 // axis is z (it lies flat), its centre at the origin; triangles are oriented outward.
 #include <Eigen/Geometry>  // cross products
 #include <array>
