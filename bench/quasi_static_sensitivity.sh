@@ -30,16 +30,6 @@ for c in $cases; do
   OMP_NUM_THREADS=${OMP_NUM_THREADS:-1} ./build/pcrit critical --config data/scenes/wu2015.toml --method quasi-static \
     --dp-step-pa 2 --tol 0.02 --no-cache --d-over-r0 "$d" --json "$json" ${extra[@]+"${extra[@]}"} ||
     echo "quasi_static_sensitivity: case $name: pcrit critical exited with status $?" >&2
-  python3 - "$json" "$name" "$option" "$value" >> "$csv" <<'PY'
-import json, sys
-path, name, option, value = sys.argv[1:]
-try:
-    j = json.load(open(path))
-except (OSError, ValueError):  # no result from this case (see the run's message above)
-    j = {}
-num = lambda x: "" if x is None else repr(x)
-lo, hi = (j.get("bracket_pa") or [None, None])[:2]
-print(",".join([name, option, value, num(j.get("dp_c_pa")), num(lo), num(hi), num(j.get("wall_s"))]))
-PY
+  python3 bench/critical_json_row.py "$json" "$name" "$option" "$value" >> "$csv"
 done
 cat "$csv"

@@ -18,17 +18,7 @@ for p in $points; do
     OMP_NUM_THREADS=${OMP_NUM_THREADS:-1} ./build/pcrit critical --config data/scenes/wu2015.toml --method quasi-static \
       --equilibrium-solver lbfgs --dp-step-pa 2 --tol 1e-3 --no-cache --t-um "$t" --w-um "$w" --d-over-r0 "$d" \
       --json "$json" > /dev/null || echo "static_threshold_ladder: T $t, w $w, d $d: pcrit exited with status $?" >&2
-    python3 - "$json" "$t" "$w" "$d" >> "$csv" <<'PY'
-import json, sys
-path, t, w, d = sys.argv[1:]
-try:
-    j = json.load(open(path))
-except (OSError, ValueError):  # no result (see the message above)
-    j = {}
-num = lambda x: "" if x is None else repr(x)
-lo, hi = (j.get("bracket_pa") or [None, None])[:2]
-print(",".join([t, w, d, num(j.get("dp_c_pa")), num(lo), num(hi), num(j.get("wall_s"))]))
-PY
+    python3 bench/critical_json_row.py "$json" "$t" "$w" "$d" >> "$csv"
     tail -1 "$csv"
   done
 done
