@@ -114,7 +114,7 @@ QuasiStaticState QuasiStaticPush::minimise_sealed_potential(double dp_pa, const 
   QuasiStaticState s;
   s.dp_pa = dp_pa;
   double seal = 0.0, loaded = 0.0;
-  const double no_seal = -funnel_.length_m();  // SealedPressure's line when a side has no contact
+  const double no_seal = sealed_.unsealed_line_m();
   // Π(x) = E_m + E_wall + Π_p: f = −∇Π exactly.
   const PotentialAndForces potential = [&](const Vec3List& x, Vec3List& f) {
     double e = model_.forces(x, f);

@@ -40,6 +40,8 @@ class SealedPressure {
   bool seal_m(const Vec3List& x, double& s, Vec3List* grad = nullptr) const;
   // V_ch(s) [m³] and A_ch(s) = dV_ch/ds [m²].
   double channel_volume_m3(double s, double* area_m2 = nullptr) const;
+  // Where the seal line is put when a side has no contact: far upstream, where Π_p = 0.
+  double unsealed_line_m() const { return x0_; }
   // Π_p [J] at ΔP; adds −∇Π_p to f. Without a seal Π_p = 0 (nothing holds the pressure step).
   double operator()(const MembraneMesh& mesh, double dp_pa, const Vec3List& x, Vec3List& f,
                     double* seal_out = nullptr, double* loaded_volume_m3 = nullptr) const;
