@@ -1,6 +1,5 @@
 // Options of the ΔP_c bisection shared by critical and sweep.
 #include <cstdio>
-#include <map>
 #include <string>
 
 #include "apps/cli_common.hpp"
@@ -57,12 +56,13 @@ void add_quasi_static_options(CLI::App* sub, QuasiStaticEvaluatorOptions& e, boo
                   "a side gap below r_c + this · d counts as sealed (no leak) [d]")
       ->check(CLI::Range(0.0, 2.0))->capture_default_str()->group(g);
   if (wall_rule) add_wall_range_options(sub, o.wall, g, 2.0);
-  sub->add_option("--equilibrium-solver", o.solver,
-                  "lbfgs: minimise the potential at a frozen seal, re-read the seal, repeat until it is "
-                  "self-consistent; fire: damped dynamics with the seal re-read at every step (the reference)")
-      ->transform(CLI::CheckedTransformer(std::map<std::string, EquilibriumSolver>{
-                      {"lbfgs", EquilibriumSolver::Lbfgs}, {"fire", EquilibriumSolver::Fire}}))
-      ->capture_default_str()->group(g);
+  sub->add_option_function<std::string>(
+         "--equilibrium-solver",
+         [&o](const std::string& v) { o.solver = v == "lbfgs" ? EquilibriumSolver::Lbfgs : EquilibriumSolver::Fire; },
+         "fire (default): damped dynamics with the seal re-read at every step (a follower load); lbfgs: "
+         "minimise one potential, the sealed-pressure work with a smooth seal (docs/model.md, "
+         "\"The quasi-static push\")")
+      ->check(CLI::IsMember({"fire", "lbfgs"}))->group(g);
   sub->add_option("--fire-steps", o.max_evaluations, "FIRE steps (or L-BFGS evaluations) per ΔP before it is undecided")
       ->check(CLI::Range(1000, 10000000))->capture_default_str()->group(g);
   sub->add_flag("--cold-ramp{false}", e.warm_start,

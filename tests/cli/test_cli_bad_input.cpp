@@ -89,4 +89,11 @@ TEST(QuasiStaticCli, AWidthTheCellNeverTouchesIsBadInput) {
   EXPECT_EQ(run_pcrit("quasi-static --dp-step-pa 0").exit_code, 2);  // below the range
 }
 
+TEST(QuasiStaticCli, AnUnknownEquilibriumSolverIsBadInputNamingTheChoices) {
+  const CliResult r = run_pcrit("critical --method quasi-static --equilibrium-solver newton");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("--equilibrium-solver"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("{fire,lbfgs}"), std::string::npos) << r.output;
+}
+
 }  // namespace pcrit::test
