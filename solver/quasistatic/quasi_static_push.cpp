@@ -97,6 +97,12 @@ std::optional<double> QuasiStaticPush::seal_x_m(const Vec3List& x) const {
   return std::min(plus, minus);
 }
 
+WallRepulsionParams QuasiStaticPush::wall_at(double dp_pa) const {
+  WallRepulsionParams wall = wall_;
+  wall.stiffness_n_per_m = o_.wall.stiffness_n_per_m(model_.params().ks_n_per_m(), dp_pa, d_, wall.range_m);
+  return wall;
+}
+
 QuasiStaticState QuasiStaticPush::solve(double dp_pa, const Vec3List& x0, double budget_factor) const {
   return o_.solver == EquilibriumSolver::Fire ? relax_fire(dp_pa, x0, budget_factor)
                                               : minimise_sealed_potential(dp_pa, x0, budget_factor);
@@ -104,9 +110,7 @@ QuasiStaticState QuasiStaticPush::solve(double dp_pa, const Vec3List& x0, double
 
 QuasiStaticState QuasiStaticPush::minimise_sealed_potential(double dp_pa, const Vec3List& x0, double budget_factor) const {
   const MembraneMesh& mesh = model_.mesh();
-  WallRepulsionParams wall = wall_;
-  wall.stiffness_n_per_m = o_.wall.stiffness_n_per_m(model_.params().ks_n_per_m(), dp_pa, d_, wall.range_m);
-  const WallRepulsion repulsion(funnel_, wall);
+  const WallRepulsion repulsion(funnel_, wall_at(dp_pa));
   const double tip = funnel_.tip_x_m();
   const double gs = model_.params().gs_n_per_m;
   const double unplugged = o_.unplugged_volume_fraction * model_.rest_volume_m3();
@@ -149,9 +153,7 @@ QuasiStaticState QuasiStaticPush::minimise_sealed_potential(double dp_pa, const 
 QuasiStaticState QuasiStaticPush::relax_fire(double dp_pa, const Vec3List& x0, double budget_factor) const {
   const MembraneMesh& mesh = model_.mesh();
   const size_t n = x0.size();
-  WallRepulsionParams wall = wall_;
-  wall.stiffness_n_per_m = o_.wall.stiffness_n_per_m(model_.params().ks_n_per_m(), dp_pa, d_, wall.range_m);
-  const WallRepulsion repulsion(funnel_, wall);
+  const WallRepulsion repulsion(funnel_, wall_at(dp_pa));
   const double width = o_.step_width_over_d * d_;
   const double tip = funnel_.tip_x_m();
   const double tol = o_.residual_over_gs_d * model_.params().gs_n_per_m * d_;
@@ -182,7 +184,7 @@ QuasiStaticState QuasiStaticPush::relax_fire(double dp_pa, const Vec3List& x0, d
   // equilibrium. The step starts from the stiffest spring-like term and is capped so no
   // vertex moves more than 0.05 d per step.
   const MembraneParams& mp = model_.params();
-  const double k_max = std::max({mp.ks_n_per_m(), mp.kd_n_per_m(), wall.stiffness_n_per_m, mp.kv_pa() * d_});
+  const double k_max = std::max({mp.ks_n_per_m(), mp.kd_n_per_m(), repulsion.params().stiffness_n_per_m, mp.kv_pa() * d_});
   const double dt0 = 0.2 / std::sqrt(k_max), dt_max = 10.0 * dt0, max_move = 0.05 * d_;
   double dt = dt0, alpha = 0.1;
   int since_negative = 0;

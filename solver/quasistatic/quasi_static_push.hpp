@@ -92,6 +92,7 @@ class QuasiStaticPush {
   QuasiStaticState relax_fire(double dp_pa, const Vec3List& x0_m, double budget_factor) const;
   QuasiStaticState minimise_sealed_potential(double dp_pa, const Vec3List& x0_m, double budget_factor) const;
   void describe(QuasiStaticState& s, const WallRepulsion& repulsion) const;  // the summary fields
+  WallRepulsionParams wall_at(double dp_pa) const;  // the repulsion with its stiffness at ΔP
 
   Funnel funnel_;
   MembraneModel model_;

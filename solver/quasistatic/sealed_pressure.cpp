@@ -70,19 +70,22 @@ bool SealedPressure::seal_m(const Vec3List& x, double& s, Vec3List* grad) const 
   // M = m + τ ln Σ c_k e^{(q_k − m)/τ}, whose weights c_k make a vertex enter and leave continuously.
   struct Side { double m = std::numeric_limits<double>::lowest(), sum = 0.0, value = 0.0; };
   Side side[2];
-  std::vector<double> c(n, 0.0), q(n, 0.0);
-  std::vector<Vec3> dc(n, Vec3::Zero());
+  c_.assign(n, 0.0);
+  q_.resize(n);
+  dc_.resize(n);
+  e_.resize(n);
   for (std::size_t k = 0; k < n; ++k) {
-    c[k] = contact_weight(x[k], &dc[k]);
-    if (c[k] <= 0.0) continue;
-    q[k] = x[k].x() - (1.0 - c[k]) * back;
+    c_[k] = contact_weight(x[k], &dc_[k]);
+    if (c_[k] <= 0.0) continue;
+    q_[k] = x[k].x() - (1.0 - c_[k]) * back;
     Side& sd = side[x[k].y() > 0 ? 0 : 1];
-    sd.m = std::max(sd.m, q[k]);
+    sd.m = std::max(sd.m, q_[k]);
   }
   for (std::size_t k = 0; k < n; ++k)
-    if (c[k] > 0.0) {
+    if (c_[k] > 0.0) {
       Side& sd = side[x[k].y() > 0 ? 0 : 1];
-      sd.sum += c[k] * std::exp((q[k] - sd.m) / tau);
+      e_[k] = std::exp((q_[k] - sd.m) / tau);
+      sd.sum += c_[k] * e_[k];
     }
   if (side[0].sum <= 0.0 || side[1].sum <= 0.0) {
     // No seal: the line is taken at the grid's upstream end, where Π_p = 0, so that losing the seal
@@ -109,11 +112,11 @@ bool SealedPressure::seal_m(const Vec3List& x, double& s, Vec3List* grad) const 
     if (clamped) return true;
     const double w[2] = {e0 / (e0 + e1 + e2), e1 / (e0 + e1 + e2)};  // ∂s/∂M_side
     for (std::size_t k = 0; k < n; ++k) {
-      if (c[k] <= 0.0) continue;
+      if (c_[k] <= 0.0) continue;
       const int i = x[k].y() > 0 ? 0 : 1;
-      const Vec3 dq = Vec3(1.0, 0.0, 0.0) + back * dc[k];
+      const Vec3 dq = Vec3(1.0, 0.0, 0.0) + back * dc_[k];
       // ∂M/∂x_k = (c_k ∇q_k + τ ∇c_k) e^{(q_k − m)/τ} / Σ
-      (*grad)[k] = w[i] * (c[k] * dq + tau * dc[k]) * (std::exp((q[k] - side[i].m) / tau) / side[i].sum);
+      (*grad)[k] = w[i] * (c_[k] * dq + tau * dc_[k]) * (e_[k] / side[i].sum);
     }
   }
   return true;
@@ -126,7 +129,7 @@ double SealedPressure::operator()(const MembraneMesh& mesh, double dp_pa, const 
   double dv_ds = 0.0, a_ch = 0.0;
   const double v_up = upstream_volume_m3(mesh, x, s, p_.step_width_m, &grad_v_, &dv_ds);
   const double v_ch = channel_volume_m3(s, &a_ch);
-  const double leak = dv_ds - a_ch;  // A_cell(s) − A_ch(s) ≤ 0: the cross-section the cell leaves open  // A_cell(s) − A_ch(s) ≤ 0: the cross-section the cell leaves open
+  const double leak = dv_ds - a_ch;  // A_cell(s) − A_ch(s) ≤ 0: the cross-section the cell leaves open
   for (std::size_t k = 0; k < x.size(); ++k) f[k] -= dp_pa * (grad_v_[k] + leak * grad_s_[k]);
   if (seal_out) *seal_out = s;
   if (loaded_volume) *loaded_volume = v_up;

@@ -51,7 +51,10 @@ class SealedPressure {
   SealedPressureParams p_;
   double x0_ = 0.0, dx_ = 0.0;        // the grid of A_ch
   std::vector<double> area_, volume_;  // A_ch and V_ch at x0 + i dx
+  // Scratch of one evaluation (no allocation per call; one SealedPressure per thread).
   mutable Vec3List grad_v_, grad_s_;
+  mutable std::vector<double> c_, q_, e_;  // contact weights, counted-back positions, e^{(q − m)/τ}
+  mutable std::vector<Vec3> dc_;           // ∇c
 };
 
 }  // namespace pcrit
