@@ -55,7 +55,14 @@ void add_quasi_static_options(CLI::App* sub, QuasiStaticEvaluatorOptions& e, boo
   sub->add_option("--seal-margin-over-d", o.seal_margin_over_d,
                   "a side gap below r_c + this · d counts as sealed (no leak) [d]")
       ->check(CLI::Range(0.0, 2.0))->capture_default_str()->group(g);
+  sub->add_option("--seal-softness-over-d", o.seal_softness_over_d,
+                  "lbfgs: width of the smooth maximum and minimum that place the seal line [d]")
+      ->check(CLI::Range(0.005, 2.0))->capture_default_str()->group(g);
   if (wall_rule) add_wall_range_options(sub, o.wall, g, 2.0);
+  sub->add_option("--cell-rotation-deg", o.cell_rotation_deg,
+                  "turn the cell's mesh about its axis of symmetry before the push [degrees]: the same cell with its "
+                  "vertices elsewhere against the walls (replicas of one ΔP_c measure the mesh's share of it)")
+      ->check(CLI::Range(-360.0, 360.0))->capture_default_str()->group(g);
   sub->add_option_function<std::string>(
          "--equilibrium-solver",
          [&o](const std::string& v) { o.solver = v == "lbfgs" ? EquilibriumSolver::Lbfgs : EquilibriumSolver::Fire; },

@@ -4,6 +4,8 @@
 #include <iostream>
 
 #include "apps/cli_common.hpp"
+#include "solver/common/errors.hpp"
+#include "solver/critical/replicas.hpp"
 #include "solver/scene/scene_fields.hpp"
 #include "solver/scene/scene_json.hpp"
 
@@ -17,32 +19,60 @@ Command register_critical(CLI::App& app) {
   auto scene = std::make_shared<Scene>();
   auto opts = std::make_shared<CriticalCliOptions>();
   auto json_path = std::make_shared<std::string>();
+  auto replicas = std::make_shared<int>(1);
   add_scene_options(sub, scene);
   add_run_options(sub, opts->coupled.run);
   add_critical_options(sub, *opts);
   add_quasi_static_options(sub, opts->quasi_static);
+  sub->add_option("--replicas", *replicas,
+                  "quasi-static: ΔP_c with the cell's mesh turned by k · 90°/N about its axis, k = 0 … N−1; prints "
+                  "their mean and its standard error dp_c_error_pa, the mesh's share of the error at this d "
+                  "(docs/model.md, \"Mesh scatter\")")
+      ->check(CLI::Range(1, 32))->capture_default_str()->group("Quasi-static push");
   add_json_option(sub, *json_path);
   return {sub, [=]() {
             validate_scene(*scene);
             finish_critical_options(*opts);
+            if (*replicas > 1 && opts->method != "quasi-static")
+              throw InputError("--replicas: above 1 only with --method quasi-static (allowed: 1 with --method sph)");
             const auto t0 = std::chrono::steady_clock::now();
-            const EvaluatorFactory factory = evaluator_factory(*opts);
-            const CriticalResult r =
-                critical_pressure(*scene, opts->critical, factory, [](const Evaluation& e, const CriticalResult& s) {
-                  print_evaluation(e, s);
-                });
+            const auto progress = [](const Evaluation& e, const CriticalResult& s) { print_evaluation(e, s); };
+            const double base_turn = opts->quasi_static.push.cell_rotation_deg;
+            const ReplicatedCritical rep = critical_pressure_replicas(
+                *scene, opts->critical,
+                [&](double turn) {
+                  CriticalCliOptions o = *opts;
+                  o.quasi_static.push.cell_rotation_deg = base_turn + turn;
+                  return evaluator_factory(o);
+                },
+                *replicas, progress);
+            const CriticalResult& r = rep.runs.front();
             const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-            nlohmann::json j = to_json(r);
+            nlohmann::json j = to_json(r);  // the unturned mesh's bisection: its bracket and evaluations
             j["wall_s"] = wall;
             j["scene"] = scene_to_json(*scene);
-            j["run_options"] = factory.run_options;
+            j["run_options"] = evaluator_factory(*opts).run_options;
+            if (*replicas > 1) {
+              j.update(to_json(rep));
+              j["dp_c_pa"] = rep.mean_pa;
+              j["converged"] = rep.converged == *replicas;
+            } else {
+              j["dp_c_error_pa"] = nullptr;  // one orientation says nothing of the mesh's scatter
+            }
             write_json(*json_path, j);
-            if (r.converged)
+            if (*replicas > 1) {
+              for (std::size_t k = 0; k < rep.runs.size(); ++k)
+                std::printf("  turn %5.1f°: %s %.4f Pa\n", rep.rotation_deg[k], rep.runs[k].status.c_str(),
+                            rep.runs[k].dp_c_pa);
+              std::printf("ΔP_c = %.4f ± %.4f Pa (mean ± standard error over %d of %d mesh turns; sd %.4f Pa; %.1f s)\n",
+                          rep.mean_pa, rep.error_pa, rep.converged, *replicas, rep.sd_pa, wall);
+            } else if (r.converged) {
               std::printf("ΔP_c = %.4f Pa (bracket [%.4f, %.4f] Pa, %zu evaluations, %.1f s)\n", r.dp_c_pa, r.lo_pa,
                           r.hi_pa, r.evaluations.size(), wall);
-            else
+            } else {
               std::printf("ΔP_c not converged (%s): bracket [%.4f, %.4f] Pa after %zu evaluations\n",
                           r.status.c_str(), r.lo_pa, r.hi_pa, r.evaluations.size());
+            }
             return 0;
           }};
 }

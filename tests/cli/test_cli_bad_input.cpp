@@ -96,4 +96,11 @@ TEST(QuasiStaticCli, AnUnknownEquilibriumSolverIsBadInputNamingTheChoices) {
   EXPECT_NE(r.output.find("{fire,lbfgs}"), std::string::npos) << r.output;
 }
 
+TEST(QuasiStaticCli, ReplicasAreRefusedForTheCoupledRunNamingTheMethod) {
+  const CliResult r = run_pcrit("critical --method sph --replicas 3");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("--replicas"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("quasi-static"), std::string::npos) << r.output;
+}
+
 }  // namespace pcrit::test
