@@ -58,6 +58,10 @@ void add_quasi_static_options(CLI::App* sub, QuasiStaticEvaluatorOptions& e, boo
   sub->add_option("--seal-softness-over-d", o.seal_softness_over_d,
                   "lbfgs: width of the smooth maximum and minimum that place the seal line [d]")
       ->check(CLI::Range(0.005, 2.0))->capture_default_str()->group(g);
+  sub->add_option("--wall-load-over-gs-per-r0", o.wall_load_over_gs_per_r0,
+                  "lbfgs: the membrane–wall stiffness is --wall-stiffness-over-load · this load · d²/r_c, one fixed "
+                  "load for every ΔP of the push [G_s/R0]")
+      ->check(CLI::Range(1.0, 1e5))->capture_default_str()->group(g);
   if (wall_rule) add_wall_range_options(sub, o.wall, g, 2.0);
   sub->add_option("--cell-rotation-deg", o.cell_rotation_deg,
                   "turn the cell's mesh about its axis of symmetry before the push [degrees]: the same cell with its "

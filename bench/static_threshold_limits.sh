@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Static threshold of the sealed-pressure potential (L-BFGS) at the paper's point against the film r_c, k_d and k_v, one at a time.
+# Static threshold of the sealed-pressure potential (L-BFGS) at the paper's point against the film r_c, k_d, k_v and the wall's stiffness, one at a time.
 # Usage: bench/static_threshold_limits.sh [D_OVER_R0 (0.15)] → docs/data/static_threshold_limits.csv
 # (columns option,value,dp_c_pa,bracket_lo_pa,bracket_hi_pa,wall_s; one thread, tol 1e-3, 2 Pa loading steps).
 set -euo pipefail
@@ -10,7 +10,8 @@ csv=docs/data/static_threshold_limits.csv
 mkdir -p "$out" docs/data
 cases="--wall-range-max-um:0.3 --wall-range-max-um:0.2 --wall-range-max-um:0.1 --wall-range-max-um:0.05
 --wall-range-max-um:0.03 --kd-over-gs:10 --kd-over-gs:100 --kd-over-gs:1000 --kd-over-gs:10000 --kd-over-gs:100000
---kv-over-gs-per-r0:100 --kv-over-gs-per-r0:1000 --kv-over-gs-per-r0:10000 --kv-over-gs-per-r0:100000"
+--kv-over-gs-per-r0:100 --kv-over-gs-per-r0:1000 --kv-over-gs-per-r0:10000 --kv-over-gs-per-r0:100000
+--wall-load-over-gs-per-r0:50 --wall-load-over-gs-per-r0:200 --wall-load-over-gs-per-r0:800 --wall-load-over-gs-per-r0:3200"
 echo "option,value,dp_c_pa,bracket_lo_pa,bracket_hi_pa,wall_s" > "$csv"
 for c in $cases; do
   IFS=: read -r option value <<< "$c"

@@ -102,7 +102,13 @@ std::optional<double> QuasiStaticPush::seal_x_m(const Vec3List& x) const {
 
 WallRepulsionParams QuasiStaticPush::wall_at(double dp_pa) const {
   WallRepulsionParams wall = wall_;
-  wall.stiffness_n_per_m = o_.wall.stiffness_n_per_m(model_.params().ks_n_per_m(), dp_pa, d_, wall.range_m);
+  // The static threshold compares potentials along ΔP: their wall term must not change with ΔP. The
+  // fixed load keeps a vertex's overlap below r_c/10 up to 200 G_s/R0 (256 Pa for the healthy cell);
+  // at the paper's point ΔP_c is then within 0.2 % of its hard-wall limit (docs/results.md).
+  const double load_pa = o_.solver == EquilibriumSolver::Lbfgs
+                             ? o_.wall_load_over_gs_per_r0 * model_.params().gs_n_per_m / model_.params().shape.r0_m
+                             : dp_pa;
+  wall.stiffness_n_per_m = o_.wall.stiffness_n_per_m(model_.params().ks_n_per_m(), load_pa, d_, wall.range_m);
   return wall;
 }
 

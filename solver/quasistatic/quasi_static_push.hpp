@@ -46,6 +46,8 @@ struct QuasiStaticOptions {
                                             //   less than this part of V lies upstream of the seal
   int max_evaluations = 300000;         // FIRE steps or L-BFGS evaluations per ΔP; more: "undecided"
   double seal_softness_over_d = 0.05;   // L-BFGS: of the smooth max/min that define the seal
+  double wall_load_over_gs_per_r0 = 200.0;  // L-BFGS: k_w from this fixed pressure [G_s/R0] in place
+                                            //   of ΔP, so that the loading path is one family of potentials
   int stall_window = 50000;             // blocked also when the centroid moves less than
   double stall_over_d = 0.01;           //   stall_over_d · d over stall_window FIRE steps
   double dp_step_pa = 0.5;              // loading increment (quasi_static_evaluator.hpp)
@@ -94,7 +96,7 @@ class QuasiStaticPush {
   QuasiStaticState relax_fire(double dp_pa, const Vec3List& x0_m, double budget_factor) const;
   QuasiStaticState minimise_sealed_potential(double dp_pa, const Vec3List& x0_m, double budget_factor) const;
   void describe(QuasiStaticState& s, const WallRepulsion& repulsion) const;  // the summary fields
-  WallRepulsionParams wall_at(double dp_pa) const;  // the repulsion with its stiffness at ΔP
+  WallRepulsionParams wall_at(double dp_pa) const;  // the repulsion with its stiffness at ΔP (FIRE) or fixed (L-BFGS)
 
   Funnel funnel_;
   MembraneModel model_;
