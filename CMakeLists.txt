@@ -12,6 +12,7 @@ endif()
 option(PCRIT_NATIVE "Compile with -march=native (benchmarks); default is portable x86-64-v2" OFF)
 option(PCRIT_WITH_MPI "Build the MPI-distributed sweep" OFF)
 option(PCRIT_BUILD_BENCH "Build the Google Benchmark programs in bench/" ON)
+set(PCRIT_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address,undefined (scripts/sanitizers.sh)")
 
 if(PCRIT_NATIVE)
   set(PCRIT_ARCH_FLAGS -march=native)
@@ -21,6 +22,11 @@ endif()
 # -fno-math-errno: nothing reads errno, and with it sqrt is an inline instruction, so the SPH
 # pair loops (omp simd) vectorise; IEEE results are unchanged.
 add_compile_options(-Wall -Wextra $<$<CONFIG:Release>:-O3> ${PCRIT_ARCH_FLAGS} -fno-math-errno)
+if(PCRIT_SANITIZE)
+  # Every finding stops the test that made it: no report is only a line in a log.
+  add_compile_options(-fsanitize=${PCRIT_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=${PCRIT_SANITIZE})
+endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Ceres REQUIRED)

@@ -1,5 +1,7 @@
 #include "apps/cli_common.hpp"
 
+#include <cmath>
+#include <cstdlib>
 #include <fstream>
 
 #include "solver/common/errors.hpp"
@@ -37,6 +39,22 @@ void add_scene_options(CLI::App* sub, std::shared_ptr<Scene> scene) {
 
 void add_json_option(CLI::App* sub, std::string& path) {
   sub->add_option("--json", path, "write the result as JSON to this file (keys carry SI units)");
+}
+
+void refuse_non_finite_numbers(CLI::App& app) {
+  const CLI::Validator finite(
+      [](std::string& v) -> std::string {
+        char* end = nullptr;
+        const double x = std::strtod(v.c_str(), &end);
+        if (end != v.c_str() && *end == '\0' && !std::isfinite(x)) return "must be a finite number, not '" + v + "'";
+        return {};
+      },
+      "");
+  for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; }))
+    for (CLI::Option* opt : sub->get_options()) {
+      const std::string type = opt->get_type_name();
+      if (type.rfind("FLOAT", 0) == 0 || type.rfind("INT", 0) == 0) opt->check(finite);
+    }
 }
 
 void apply_config_file(CLI::App* sub) {

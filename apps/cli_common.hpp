@@ -38,6 +38,9 @@ void add_json_option(CLI::App* sub, std::string& path);
 // option of the same name unless the command line gave it. Unknown keys, sections and
 // non-configurable keys are errors (InputError naming the key and the file).
 void apply_config_file(CLI::App* sub);
+// Every numeric option of every subcommand refuses nan and ±inf with exit 2 naming the option
+// (CLI11's Range lets NaN through: every comparison with it is false). Call once all are registered.
+void refuse_non_finite_numbers(CLI::App& app);
 
 // Writes `j` to `path` (no-op for an empty path). Throws InputError if it cannot.
 void write_json(const std::string& path, const nlohmann::json& j);

@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
       cli::register_predict(app),  cli::register_young_laplace(app), cli::register_fit(app),
       cli::register_design(app),   cli::register_isostiffness(app), cli::register_quasi_static(app),
       cli::register_table(app)};
+  cli::refuse_non_finite_numbers(app);
 
   for (int k = 0; k < argc; ++k) {
     const std::string a = k ? argv[k] : "pcrit";

@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
 # Idempotent set-up: install the Debian packages that are missing, configure, build.
+# --packages-only: the packages, no build (scripts/sanitizers.sh builds its own tree).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 packages=(build-essential cmake git libeigen3-dev libnlopt-cxx-dev libceres-dev libgsl-dev libcli11-dev
@@ -14,5 +15,6 @@ if [ ${#missing[@]} -gt 0 ]; then
   $SUDO apt-get update -qq
   DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq "${missing[@]}"
 fi
+[ "${1:-}" = --packages-only ] && exit 0
 cmake -S . -B build -DCMAKE_BUILD_TYPE=Release ${PCRIT_CMAKE_ARGS:-} >/dev/null
 cmake --build build -j "$(nproc)"

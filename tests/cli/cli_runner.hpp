@@ -14,8 +14,9 @@ struct CliResult {
   std::string output;  // stdout and stderr together
 };
 
-inline CliResult run_pcrit(const std::string& args) {
-  const std::string cmd = std::string(PCRIT_EXE) + " " + args + " 2>&1";
+// `prefix` goes before the binary (e.g. "timeout 20 ").
+inline CliResult run_pcrit_with(const std::string& prefix, const std::string& args) {
+  const std::string cmd = prefix + std::string(PCRIT_EXE) + " " + args + " 2>&1";
   CliResult r{-1, {}};
   FILE* pipe = popen(cmd.c_str(), "r");
   if (!pipe) return r;
@@ -26,6 +27,8 @@ inline CliResult run_pcrit(const std::string& args) {
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return r;
 }
+
+inline CliResult run_pcrit(const std::string& args) { return run_pcrit_with("", args); }
 
 // A scene file in the test's temporary directory.
 inline std::string write_temp_file(const std::string& name, const std::string& text) {
