@@ -1,5 +1,7 @@
 # One GoogleTest executable per folder; each TEST becomes a ctest test carrying the folder's label.
 include(GoogleTest)
+# Sanitizer builds run 5–10 × slower: their preset scales every folder's timeout.
+set(PCRIT_TEST_TIMEOUT_SCALE 1 CACHE STRING "Factor on the tests' timeouts")
 function(pcrit_test_folder folder label timeout)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.cpp)
   if(NOT sources)
@@ -12,7 +14,8 @@ function(pcrit_test_folder folder label timeout)
   add_dependencies(${folder}_tests pcrit)
   # PASSIVE: threads that wait sleep instead of spinning, as ./test.sh sets it, so a ctest run by
   # hand beside other work (e.g. a sweep) does not starve (docs/results.md).
-  gtest_discover_tests(${folder}_tests PROPERTIES LABELS ${label} TIMEOUT ${timeout}
+  math(EXPR scaled "${timeout} * ${PCRIT_TEST_TIMEOUT_SCALE}")
+  gtest_discover_tests(${folder}_tests PROPERTIES LABELS ${label} TIMEOUT ${scaled}
     ENVIRONMENT OMP_WAIT_POLICY=PASSIVE
     DISCOVERY_TIMEOUT 60 WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
 endfunction()
