@@ -2,9 +2,9 @@
 // ΔP_c of one cell with its mesh in several orientations about the cell's axis of symmetry.
 //
 // At a fixed spacing d the threshold depends on where the vertices sit against the walls (a vertex
-// catches on the tip's corner before it slides round it), so one orientation gives one sample of a
-// scatter that only a finer mesh shrinks. The replicas' mean is the estimate; their spread is the
-// mesh's share of the error at this d (docs/model.md, "Mesh scatter").
+// catches on the tip's corner before it slides round it), so one orientation gives one sample of
+// that scatter. The replicas' mean is the estimate; their spread is the mesh's share of the error at
+// this d (docs/model.md, "Mesh scatter").
 #include <functional>
 #include <nlohmann/json.hpp>
 #include <vector>
@@ -22,8 +22,8 @@ struct ReplicatedCritical {
   int converged = 0;      // replicas with a converged bracket
 };
 
-// The geodesic mesh is symmetric under a half turn about z and mirrored in x and y, so turns in
-// [0°, 90°) are its distinct orientations: replica k is turned by k · 90°/count.
+// The geodesic mesh is symmetric under a half turn about z and mirrored in x and y, and the funnel in
+// y, so turns in [0°, 90°] are its distinct orientations: replica k is turned by k · 90°/count.
 double replica_rotation_deg(int k, int count);
 
 // Replica k runs the bisection with factory_at(rotation of k); replicas after the first start their
