@@ -81,7 +81,8 @@ CriticalResult critical_pressure(const Scene& scene, const CriticalOptions& opti
     const std::string& k_;
   } recording(*inner, store, key);
   CachedEvaluator cached(*inner, store, key);
-  OutcomeEvaluator& evaluator = options.use_cache ? static_cast<OutcomeEvaluator&>(cached) : recording;
+  const bool reuse = options.use_cache && factory.evaluations_reusable;
+  OutcomeEvaluator& evaluator = reuse ? static_cast<OutcomeEvaluator&>(cached) : recording;
 
   // The finished point is stored too, under its bisection's key, whichever command ran it: a
   // sweep finds it there on resume, and `pcrit table` reads it. A run that blew up is stored

@@ -19,6 +19,10 @@ namespace pcrit {
 struct EvaluatorFactory {
   std::function<std::unique_ptr<OutcomeEvaluator>(const Scene&)> make;
   nlohmann::json run_options = nlohmann::json::object();
+  // False when an outcome depends on the evaluations run before it in the same bisection (the
+  // quasi-static loading path): stored evaluations are then recorded but not reused, so a resumed
+  // point runs its bisection again; finished points are still taken from the store.
+  bool evaluations_reusable = true;
 };
 
 struct CriticalOptions {

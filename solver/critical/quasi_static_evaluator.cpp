@@ -79,6 +79,10 @@ EvaluatorFactory quasi_static_evaluator_factory(const QuasiStaticEvaluatorOption
   f.make = [options](const Scene& scene) { return std::make_unique<QuasiStaticEvaluator>(scene, options); };
   f.run_options = {
       {"model", "quasi-static-membrane"}, {"push", to_json(options.push)}, {"warm_start", options.warm_start}};
+  // From the equilibrium below, an outcome depends on the path the bisection loaded along (the branch
+  // has snap-throughs): a stored outcome on its own would start another path (docs/results.md,
+  // "Stability and failures").
+  f.evaluations_reusable = !options.warm_start;
   return f;
 }
 
