@@ -2,9 +2,7 @@
 // exits 0 or 2 (with "pcrit: error:" and a message), within 20 s; never a crash, an abort or a hang.
 #include <gtest/gtest.h>
 
-#include <filesystem>
 #include <fstream>
-#include <random>
 #include <regex>
 #include <set>
 #include <sstream>
@@ -15,22 +13,10 @@
 namespace pcrit::test {
 namespace {
 
-std::string read_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 // `args` holds FILE where the mutated file goes.
 void fuzz_cli(const std::string& seed_path, const std::string& prefix, const std::string& args, int cases) {
-  const std::string seed = read_file(source_path(seed_path));
-  ASSERT_FALSE(seed.empty()) << seed_path;
-  std::vector<std::string> inputs;
-  for (const auto& e : std::filesystem::directory_iterator(source_path("tests/fuzz_corpus")))
-    if (e.path().filename().string().rfind(prefix, 0) == 0) inputs.push_back(read_file(e.path().string()));
-  std::mt19937 rng(7);
-  for (int k = 0; k < cases; ++k) inputs.push_back(mutate(seed, rng));
+  const std::vector<std::string> inputs = fuzz_inputs(seed_path, prefix, cases, 7);
+  ASSERT_FALSE(inputs.empty()) << seed_path;
   const std::string file = ::testing::TempDir() + "cli_fuzz_" + prefix + (prefix == "scene" ? ".toml" : ".csv");
   std::string command = args;
   command.replace(command.find("FILE"), 4, file);

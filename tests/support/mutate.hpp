@@ -4,7 +4,10 @@
 // extreme or non-numeric tokens, truncation.
 #include <algorithm>
 #include <cctype>
+#include <filesystem>
+#include <fstream>
 #include <random>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -57,6 +60,29 @@ inline std::string mutate(const std::string& seed, std::mt19937& rng) {
     }
   }
   return s;
+}
+
+inline std::string read_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// The fuzz cases of one kind of file: every file of tests/fuzz_corpus/ whose name starts with
+// `corpus_prefix`, then `cases` mutations of the shipped file `seed_path` (both relative to the
+// source tree) drawn with the generator seeded by `rng_seed`. Empty if the seed file is missing.
+inline std::vector<std::string> fuzz_inputs(const std::string& seed_path, const std::string& corpus_prefix, int cases,
+                                            unsigned rng_seed) {
+  const std::string root = std::string(PCRIT_SOURCE_DIR) + "/";
+  const std::string seed = read_file(root + seed_path);
+  if (seed.empty()) return {};
+  std::vector<std::string> inputs;
+  for (const auto& e : std::filesystem::directory_iterator(root + "tests/fuzz_corpus"))
+    if (e.path().filename().string().rfind(corpus_prefix, 0) == 0) inputs.push_back(read_file(e.path().string()));
+  std::mt19937 rng(rng_seed);
+  for (int k = 0; k < cases; ++k) inputs.push_back(mutate(seed, rng));
+  return inputs;
 }
 
 }  // namespace pcrit::test

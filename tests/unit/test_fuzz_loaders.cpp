@@ -3,10 +3,7 @@
 // once broke a loader live in tests/fuzz_corpus/ and are read first.
 #include <gtest/gtest.h>
 
-#include <filesystem>
 #include <fstream>
-#include <random>
-#include <sstream>
 
 #include "calibration/measurements.hpp"
 #include "calibration/surrogate_table.hpp"
@@ -16,22 +13,10 @@
 namespace pcrit {
 namespace {
 
-std::string read_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 template <class Load>
 void fuzz(const std::string& seed_path, const std::string& corpus_prefix, int cases, Load load) {
-  const std::string seed = read_file(std::string(PCRIT_SOURCE_DIR) + "/" + seed_path);
-  ASSERT_FALSE(seed.empty()) << seed_path;
-  std::vector<std::string> inputs;
-  for (const auto& e : std::filesystem::directory_iterator(std::string(PCRIT_SOURCE_DIR) + "/tests/fuzz_corpus"))
-    if (e.path().filename().string().rfind(corpus_prefix, 0) == 0) inputs.push_back(read_file(e.path().string()));
-  std::mt19937 rng(20261);
-  for (int k = 0; k < cases; ++k) inputs.push_back(test::mutate(seed, rng));
+  const std::vector<std::string> inputs = test::fuzz_inputs(seed_path, corpus_prefix, cases, 20261);
+  ASSERT_FALSE(inputs.empty()) << seed_path;
   const std::string path = ::testing::TempDir() + "fuzz_" + corpus_prefix + ".csv";
   int loaded = 0, refused = 0;
   for (std::size_t k = 0; k < inputs.size(); ++k) {
