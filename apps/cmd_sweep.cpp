@@ -1,7 +1,11 @@
 // pcrit sweep: ΔP_c over a grid of scenes, stored in SQLite and resumable.
+#include <omp.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
+#include <optional>
 
 #include "apps/cli_common.hpp"
 #include "calibration/first_guess.hpp"
@@ -10,6 +14,10 @@
 #include "solver/common/errors.hpp"
 #include "solver/common/format.hpp"
 #include "solver/scene/scene_fields.hpp"
+#include "solver/sweep/run_sweep.hpp"
+#ifdef PCRIT_WITH_MPI
+#include "solver/sweep/mpi/mpi_sweep.hpp"
+#endif
 
 namespace pcrit::cli {
 
@@ -19,6 +27,22 @@ std::string point_label(const GridPoint& p) {
   std::string s;
   for (const auto& [k, v] : p.coordinates) s += k + "=" + short_number(v) + " ";
   return s;
+}
+
+// "12 min", "1.5 h": a time left, as a person reads it.
+std::string duration_label(double s) {
+  char buf[32];
+  if (s < 90) std::snprintf(buf, sizeof buf, "%.0f s", s);
+  else if (s < 5400) std::snprintf(buf, sizeof buf, "%.0f min", s / 60);
+  else std::snprintf(buf, sizeof buf, "%.1f h", s / 3600);
+  return buf;
+}
+
+void print_point(const SweepPointResult& r, const SweepProgress& p) {
+  std::fprintf(stderr, "[%d/%d] %s ΔP_c = %.4f Pa [%.4f, %.4f] %s%s; %d failed, %d running%s\n", p.done, p.total,
+               point_label(r.point).c_str(), r.dp_c_pa, r.lo_pa, r.hi_pa, r.status.c_str(),
+               r.from_store ? " (stored)" : "", p.failed, p.running,
+               p.eta_s >= 0 ? (", about " + duration_label(p.eta_s) + " left").c_str() : "");
 }
 
 calib::CriticalPressureSample sample_at(const GridPoint& p, double dp_c_pa) {
@@ -67,13 +91,15 @@ Command register_sweep(CLI::App& app) {
       "sweep",
       "ΔP_c [Pa] over a grid of scene keys, e.g. --grid \"t_um=3.0,3.6 w_um=1.8:3.0:0.3\" (lists or "
       "start:stop:step, inclusive). Every point and every run is stored in --db; rerun the same command after an "
-      "interruption and finished work is not recomputed. Takes every option of `critical`.");
+      "interruption and finished work is not recomputed. Takes every option of `critical`. Under `mpirun -np N` "
+      "(a build with -DPCRIT_WITH_MPI=ON) rank 0 hands the points out to all N ranks and alone writes --db.");
   auto scene = std::make_shared<Scene>();
   auto opts = std::make_shared<CriticalCliOptions>();
   auto json_path = std::make_shared<std::string>();
   auto grid = std::make_shared<std::string>();
   auto csv_path = std::make_shared<std::string>();
   auto table_path = std::make_shared<std::string>();
+  auto threads = std::make_shared<int>(0);
 
   add_scene_options(sub, scene);
   add_run_options(sub, opts->coupled.run);
@@ -85,6 +111,11 @@ Command register_sweep(CLI::App& app) {
                 "each point's first pressure: --dp-guess-table's ΔP_c × (ΔP_c / table value) of the nearest "
                 "point finished so far, instead of × --dp-guess-scale")
       ->needs(sub->get_option("--dp-guess-table"))->group("Bisection");
+  sub->add_option("--threads", *threads,
+                  "OpenMP threads of each point's computation; 0: OpenMP's default (OMP_NUM_THREADS, else every "
+                  "core), except under mpirun, where it is 1 unless OMP_NUM_THREADS is set, so that ranks × threads "
+                  "fits the node")
+      ->check(CLI::Range(0, 1024))->capture_default_str();
   sub->add_option("--csv", *csv_path, "also write the points as CSV");
   sub->add_option("--surrogate-table", *table_path,
                   "also write the points as a surrogate table F = ΔP_c R0/G_s over (T/R0, w/R0, κ̂) for "
@@ -97,13 +128,48 @@ Command register_sweep(CLI::App& app) {
             if (!table_path->empty()) check_table_grid(points, *scene);
             const auto t0 = std::chrono::steady_clock::now();
             const EvaluatorFactory factory = evaluator_factory(*opts);
-            nlohmann::json out = nlohmann::json::array();
-            const auto results = run_sweep(points, opts->critical, factory, [&](const SweepPointResult& r, int i,
-                                                                                  int n) {
-              std::fprintf(stderr, "[%d/%d] %s ΔP_c = %.4f Pa [%.4f, %.4f] %s%s\n", i + 1, n, point_label(r.point).c_str(), r.dp_c_pa,
-                           r.lo_pa, r.hi_pa, r.status.c_str(), r.from_store ? " (stored)" : "");
+            SweepCallbacks tell;
+            tell.evaluation = [&](const GridPoint& p, const Evaluation& e, const CriticalResult& so_far) {
+              std::fprintf(stderr, "%s", point_label(p).c_str());
+              print_evaluation(e, so_far);
+            };
+            tell.point = [&](const SweepPointResult& r, const SweepProgress& p) {
+              print_point(r, p);
               if (opts->dp_guess_learn && r.converged) opts->table_guess->learn(r.point.scene, r.dp_c_pa);
-            }, [&](const Evaluation& e, const CriticalResult& s) { print_evaluation(e, s); });
+            };
+            tell.death = [](const GridPoint& p, const std::string& death, const std::string& slot, bool retried) {
+              std::fprintf(stderr, "%s: the computation on %s died (%s); %s\n", point_label(p).c_str(), slot.c_str(),
+                           death.c_str(), retried ? "the point goes to another slot" : "the point is given up");
+            };
+            std::vector<SweepPointResult> results;
+            bool swept = false;
+#ifdef PCRIT_WITH_MPI
+            std::optional<MpiSession> mpi;
+            if (started_by_mpirun()) {
+              if (opts->dp_guess_learn)
+                throw InputError("--dp-guess-learn cannot run under mpirun: each point's first guess would depend on "
+                                 "which points other ranks finished first, and a rerun would not find them");
+              mpi.emplace();
+              if (*threads == 0 && !std::getenv("OMP_NUM_THREADS")) *threads = 1;
+            }
+            if (mpi && mpi->size() > 1) {
+              if (mpi->rank() != 0) {
+                serve_points(points, factory, *threads);
+                return 0;
+              }
+              MpiPointExecutor ranks(*mpi, points, factory, *threads);
+              std::fprintf(stderr, "sweep: %zu points on %d ranks, %d thread(s) each\n", points.size(), mpi->size(),
+                           *threads);
+              results = run_sweep(points, opts->critical, factory, ranks, tell);
+              swept = true;
+            }
+#endif
+            if (!swept) {
+              if (*threads > 0) omp_set_num_threads(*threads);
+              InProcessExecutor here(points, factory);
+              results = run_sweep(points, opts->critical, factory, here, tell);
+            }
+            nlohmann::json out = nlohmann::json::array();
             FILE* csv = csv_path->empty() ? nullptr : std::fopen(csv_path->c_str(), "w");
             if (!csv_path->empty() && !csv) throw InputError("--csv: cannot write '" + *csv_path + "'");
             bool header = false;
@@ -135,12 +201,12 @@ Command register_sweep(CLI::App& app) {
             const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
             write_json(*json_path, {{"points", out}, {"wall_s", wall}, {"run_options", factory.run_options}});
             std::printf("%zu points, %.1f s\n", results.size(), wall);
-            // Points whose runs blew up: every other point ran and is in the CSV/JSON, but the sweep
+            // Points whose runs blew up (or whose workers died twice): every other point ran and is in the CSV/JSON, but the sweep
             // is not a result (exit 3), and no table is made from it.
             std::string failed;
             int n_failed = 0;
             for (const auto& r : results)
-              if (r.status.rfind("numerical_failure", 0) == 0) {
+              if (is_failure(r)) {
                 ++n_failed;
                 failed += point_label(r.point) + "; ";
               }

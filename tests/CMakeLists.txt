@@ -23,3 +23,7 @@ pcrit_test_folder(unit unit 120)
 pcrit_test_folder(cli unit 120)
 pcrit_test_folder(validation validation 900)
 pcrit_test_folder(slow slow 7200)
+if(PCRIT_WITH_MPI)
+  pcrit_test_folder(mpi validation 900)  # mpirun on 2 ranks against the serial sweep
+  target_compile_definitions(mpi_tests PRIVATE PCRIT_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+endif()

@@ -1,5 +1,6 @@
 #include "solver/critical/coupled_evaluator.hpp"
 
+#include <cmath>
 #include <memory>
 
 namespace pcrit {
@@ -56,6 +57,8 @@ EvaluatorFactory coupled_evaluator_factory(const CoupledEvaluatorOptions& option
   f.make = [options](const Scene& scene) { return std::make_unique<CoupledEvaluator>(scene, options); };
   // Warm starts are part of the key: their agreement with cold starts is shown, not assumed.
   f.run_options = {{"model", "sph-membrane"}, {"run", options.run.to_json()}, {"warm_start", options.warm_start}};
+  // Particles ∝ d⁻³, and steps per simulated second ∝ d⁻² at the viscous step limit.
+  f.expected_cost = [](const Scene& scene, const BisectionOptions&) { return std::pow(scene.d_over_r0, -5.0); };
   return f;
 }
 

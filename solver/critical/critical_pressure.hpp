@@ -1,6 +1,6 @@
 #pragma once
 // ΔP_c(T, w, G_s, κ) of a scene: the bracketed bisection (bisection.hpp) over forward runs,
-// with every evaluation cached in SQLite (result_store.hpp), and sweeps over grids of scenes.
+// with every evaluation cached in SQLite (result_store.hpp). Sweeps over grids: solver/sweep.
 #include <functional>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -8,7 +8,6 @@
 
 #include "solver/critical/bisection.hpp"
 #include "solver/critical/result_store.hpp"
-#include "solver/critical/sweep_grid.hpp"
 #include "solver/scene/scene.hpp"
 
 namespace pcrit {
@@ -23,6 +22,9 @@ struct EvaluatorFactory {
   // quasi-static loading path): stored evaluations are then recorded but not reused, so a resumed
   // point runs its bisection again; finished points are still taken from the store.
   bool evaluations_reusable = true;
+  // Relative cost of a point (any unit), when the model can estimate it: a sweep over several
+  // slots starts the longest first, so that the last to finish is not a long one started late.
+  std::function<double(const Scene&, const BisectionOptions&)> expected_cost;
 };
 
 struct CriticalOptions {
@@ -44,28 +46,6 @@ std::string evaluation_key(const Scene& scene, const nlohmann::json& run_options
 // from the points, `pcrit table` reads them.
 CriticalResult critical_pressure(const Scene& scene, const CriticalOptions& options, const EvaluatorFactory& factory,
                                  const EvaluationCallback& on_evaluation = {});
-
-// One grid point's outcome in a sweep.
-struct SweepPointResult {
-  GridPoint point;
-  double dp_c_pa, lo_pa, hi_pa;
-  bool converged;
-  std::string status;
-  int evaluations;
-  double wall_s;
-  bool from_store;  // finished in an earlier (possibly interrupted) sweep
-};
-
-// Runs critical_pressure over every point, storing each finished point in the database at
-// `options.db_path` (required); points already stored are not recomputed, and within an
-// unfinished point the cached evaluations are reused, so an interrupted sweep resumes. A point
-// whose run trips a stability guard (NumericalError) gets status "numerical_failure (…)", the
-// bracket reached so far, and is stored like any other; the sweep goes on with the next point.
-std::vector<SweepPointResult> run_sweep(const std::vector<GridPoint>& points, const CriticalOptions& options,
-                                        const EvaluatorFactory& factory,
-                                        const std::function<void(const SweepPointResult&, int index, int total)>&
-                                            on_point = {},
-                                        const EvaluationCallback& on_evaluation = {});
 
 nlohmann::json to_json(const Evaluation& ev);
 nlohmann::json to_json(const CriticalResult& r);

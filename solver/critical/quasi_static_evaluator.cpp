@@ -83,6 +83,12 @@ EvaluatorFactory quasi_static_evaluator_factory(const QuasiStaticEvaluatorOption
   // has snap-throughs): a stored outcome on its own would start another path (docs/results.md,
   // "Stability and failures").
   f.evaluations_reusable = !options.warm_start;
+  // Relaxed steps to the first pressure (the push ramps there in dp_step_pa), each over a mesh of
+  // ∝ (R0/d)² vertices.
+  const double dp_step_pa = options.push.dp_step_pa;
+  f.expected_cost = [dp_step_pa](const Scene& scene, const BisectionOptions& b) {
+    return b.initial_dp_pa / dp_step_pa / (scene.d_over_r0 * scene.d_over_r0);
+  };
   return f;
 }
 

@@ -87,22 +87,24 @@ void ResultStore::describe_key(const std::string& key, const std::string& inputs
   Stmt(db_, "INSERT OR IGNORE INTO keys (key, inputs_json) VALUES (?, ?)").bind(1, key).bind(2, inputs_json).step();
 }
 
-std::optional<Evaluation> ResultStore::find_evaluation(const std::string& key, double dp_pa,
-                                                       double t_max_factor) const {
+std::vector<Evaluation> ResultStore::evaluations(const std::string& key) const {
   Stmt s(db_,
-         "SELECT outcome, t_sim_s, wall_s, warm_start FROM evaluations WHERE key = ? AND dp_pa = ? AND "
-         "t_max_factor = ?");
-  s.bind(1, key).bind(2, dp_pa).bind(3, t_max_factor);
-  if (!s.step()) return std::nullopt;
-  Evaluation ev;
-  ev.dp_pa = dp_pa;
-  ev.t_max_factor = t_max_factor;
-  ev.outcome = outcome_from_string(s.text(0));
-  ev.t_sim_s = s.real(1);
-  ev.wall_s = s.real(2);
-  ev.warm_start = s.integer(3) != 0;
-  ev.cached = true;
-  return ev;
+         "SELECT dp_pa, t_max_factor, outcome, t_sim_s, wall_s, warm_start FROM evaluations WHERE key = ? ORDER BY "
+         "rowid");
+  s.bind(1, key);
+  std::vector<Evaluation> out;
+  while (s.step()) {
+    Evaluation ev;
+    ev.dp_pa = s.real(0);
+    ev.t_max_factor = s.real(1);
+    ev.outcome = outcome_from_string(s.text(2));
+    ev.t_sim_s = s.real(3);
+    ev.wall_s = s.real(4);
+    ev.warm_start = s.integer(5) != 0;
+    ev.cached = true;
+    out.push_back(ev);
+  }
+  return out;
 }
 
 void ResultStore::store_evaluation(const std::string& key, const Evaluation& ev) {
@@ -167,19 +169,6 @@ int ResultStore::count_evaluations(const std::string& key) const {
   s.bind(1, key);
   s.step();
   return s.integer(0);
-}
-
-Evaluation CachedEvaluator::evaluate(double dp_pa, double t_max_factor) {
-  if (auto hit = store_.find_evaluation(key_, dp_pa, t_max_factor)) {
-    ++hits_;
-    return *hit;
-  }
-  ++misses_;
-  Evaluation ev = inner_.evaluate(dp_pa, t_max_factor);
-  ev.dp_pa = dp_pa;
-  ev.t_max_factor = t_max_factor;
-  store_.store_evaluation(key_, ev);
-  return ev;
 }
 
 }  // namespace pcrit

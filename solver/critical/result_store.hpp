@@ -40,7 +40,8 @@ class ResultStore {
   // Remembers what a key stands for (the canonical inputs as JSON), for audits.
   void describe_key(const std::string& key, const std::string& inputs_json);
 
-  std::optional<Evaluation> find_evaluation(const std::string& key, double dp_pa, double t_max_factor) const;
+  // Every stored evaluation of a key (each `cached`), in the order they were stored.
+  std::vector<Evaluation> evaluations(const std::string& key) const;
   void store_evaluation(const std::string& key, const Evaluation& ev);
 
   std::optional<StoredCritical> find_critical(const std::string& key) const;
@@ -55,22 +56,6 @@ class ResultStore {
   void exec(const std::string& sql) const;
   sqlite3* db_ = nullptr;
   std::string path_;
-};
-
-// An evaluator that answers from the store when it can and records what it runs.
-class CachedEvaluator : public OutcomeEvaluator {
- public:
-  CachedEvaluator(OutcomeEvaluator& inner, ResultStore& store, std::string key)
-      : inner_(inner), store_(store), key_(std::move(key)) {}
-  Evaluation evaluate(double dp_pa, double t_max_factor) override;
-  int hits() const { return hits_; }
-  int misses() const { return misses_; }
-
- private:
-  OutcomeEvaluator& inner_;
-  ResultStore& store_;
-  std::string key_;
-  int hits_ = 0, misses_ = 0;
 };
 
 }  // namespace pcrit

@@ -3,6 +3,7 @@
 
 #include <cstdio>
 
+#include "solver/critical/critical_pressure.hpp"
 #include "solver/critical/result_store.hpp"
 #include "solver/scene/scene_fields.hpp"
 #include "solver/scene/scene_json.hpp"
@@ -31,46 +32,61 @@ std::string temp_db(const std::string& name) {
   return p;
 }
 
-TEST(ResultStore, MissThenHitAcrossReopen) {
+TEST(ResultStore, EvaluationsComeBackExactlyAcrossReopenUnderTheirKey) {
   const std::string db = temp_db("cache_hit.db");
-  Counting inner;
+  Evaluation a;
+  a.dp_pa = 0.1 + 0.2;
+  a.t_max_factor = 2.0;
+  a.outcome = Outcome::Passed;
+  a.t_sim_s = 0.1;
+  a.wall_s = 1.0;
+  a.warm_start = true;
   {
     ResultStore store(db);
-    CachedEvaluator c(inner, store, "k1");
-    const Evaluation a = c.evaluate(5.0, 1.0);
-    EXPECT_FALSE(a.cached);
-    EXPECT_EQ(a.outcome, Outcome::Passed);
-    EXPECT_EQ(c.misses(), 1);
+    store.store_evaluation("k1", a);
+    Evaluation b = a;
+    b.dp_pa = 4.0;
+    b.outcome = Outcome::Blocked;
+    store.store_evaluation("k1", b);
+    store.store_evaluation("k2", b);
   }
   ResultStore store(db);
-  CachedEvaluator c(inner, store, "k1");
-  const Evaluation b = c.evaluate(5.0, 1.0);
-  EXPECT_TRUE(b.cached);
-  EXPECT_EQ(b.outcome, Outcome::Passed);
-  EXPECT_DOUBLE_EQ(b.t_sim_s, 0.1);
-  EXPECT_EQ(inner.runs, 1);
-  // A different pressure, t_max or key is a miss.
-  c.evaluate(4.0, 1.0);
-  c.evaluate(5.0, 2.0);
-  CachedEvaluator other(inner, store, "k2");
-  other.evaluate(5.0, 1.0);
-  EXPECT_EQ(inner.runs, 4);
-  EXPECT_EQ(store.count_evaluations("k1"), 3);
+  const auto k1 = store.evaluations("k1");
+  ASSERT_EQ(k1.size(), 2u);
+  EXPECT_EQ(k1[0].dp_pa, 0.1 + 0.2);  // bit for bit: a bisection asks for exactly this pressure again
+  EXPECT_EQ(k1[0].t_max_factor, 2.0);
+  EXPECT_EQ(k1[0].outcome, Outcome::Passed);
+  EXPECT_DOUBLE_EQ(k1[0].t_sim_s, 0.1);
+  EXPECT_TRUE(k1[0].warm_start);
+  EXPECT_TRUE(k1[0].cached);
+  EXPECT_EQ(k1[1].outcome, Outcome::Blocked);
+  EXPECT_EQ(store.evaluations("k2").size(), 1u);
+  EXPECT_TRUE(store.evaluations("k3").empty());
+  EXPECT_EQ(store.count_evaluations("k1"), 2);
 }
 
 TEST(ResultStore, BisectionTwiceRunsNothingTheSecondTime) {
   const std::string db = temp_db("cache_bisect.db");
-  ResultStore store(db);
   Counting inner;
-  BisectionOptions o;
-  CachedEvaluator first(inner, store, "scene");
-  const CriticalResult r1 = bisect_critical_pressure(first, o);
+  EvaluatorFactory f;
+  f.make = [&inner](const Scene&) {
+    struct Forward : OutcomeEvaluator {
+      explicit Forward(Counting& c) : c_(c) {}
+      Evaluation evaluate(double dp, double t) override { return c_.evaluate(dp, t); }
+      Counting& c_;
+    };
+    return std::make_unique<Forward>(inner);
+  };
+  f.run_options = {{"model", "counting"}};
+  CriticalOptions o;
+  o.db_path = db;
+  const CriticalResult r1 = critical_pressure(Scene{}, o, f);
   const int runs = inner.runs;
-  CachedEvaluator second(inner, store, "scene");
-  const CriticalResult r2 = bisect_critical_pressure(second, o);
+  ASSERT_GT(runs, 3);
+  const CriticalResult r2 = critical_pressure(Scene{}, o, f);
   EXPECT_EQ(inner.runs, runs);
-  EXPECT_EQ(second.hits(), static_cast<int>(r2.evaluations.size()));
-  EXPECT_DOUBLE_EQ(r1.dp_c_pa, r2.dp_c_pa);
+  for (const auto& e : r2.evaluations) EXPECT_TRUE(e.cached);
+  EXPECT_EQ(r1.dp_c_pa, r2.dp_c_pa);
 }
 
 TEST(ResultStore, CriticalRoundTrip) {

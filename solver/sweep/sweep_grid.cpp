@@ -1,4 +1,4 @@
-#include "solver/critical/sweep_grid.hpp"
+#include "solver/sweep/sweep_grid.hpp"
 
 #include <algorithm>
 #include <cmath>
