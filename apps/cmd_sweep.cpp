@@ -201,8 +201,8 @@ Command register_sweep(CLI::App& app) {
             const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
             write_json(*json_path, {{"points", out}, {"wall_s", wall}, {"run_options", factory.run_options}});
             std::printf("%zu points, %.1f s\n", results.size(), wall);
-            // Points whose runs blew up (or whose workers died twice): every other point ran and is in the CSV/JSON, but the sweep
-            // is not a result (exit 3), and no table is made from it.
+            // Points whose runs blew up, or given up after their computations died: every other point
+            // ran and is in the CSV/JSON, but the sweep is not a result (exit 3), and no table is made.
             std::string failed;
             int n_failed = 0;
             for (const auto& r : results)

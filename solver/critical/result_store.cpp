@@ -62,6 +62,10 @@ ResultStore::ResultStore(const std::string& path) : path_(path) {
   }
   sqlite3_busy_timeout(db_, 60000);  // several sweep processes may share one file
   exec("PRAGMA journal_mode=WAL");
+  // In WAL mode NORMAL syncs at checkpoints, not at every commit: a killed process loses no
+  // committed row, a power cut may lose the last ones, and the file is never corrupt. A commit then
+  // costs tens of µs instead of an fsync, which is what rank 0 of an MPI sweep pays per message.
+  exec("PRAGMA synchronous=NORMAL");
   exec(
       "CREATE TABLE IF NOT EXISTS keys (key TEXT PRIMARY KEY, inputs_json TEXT NOT NULL);"
       "CREATE TABLE IF NOT EXISTS evaluations (key TEXT NOT NULL, dp_pa REAL NOT NULL, t_max_factor REAL NOT NULL,"
