@@ -43,8 +43,9 @@ for c in "${cases[@]}"; do
   IFS='|' read -r name args dp <<< "$c"
   grep -q "^$name," "$csv" && continue
   echo "== $name ($args)" >&2
-  read -r -a a <<< "$args"
-  gs=$(printf '%s\n' "${a[@]}" | grep -A1 -x -- --gs-n-per-m | tail -1); [ "$gs" = --gs-n-per-m ] || [ -z "$gs" ] && gs=5e-6
+  a=(); [ -n "$args" ] && read -r -a a <<< "$args"
+  gs=5e-6
+  for ((k = 0; k + 1 < ${#a[@]}; ++k)); do [ "${a[k]}" = --gs-n-per-m ] && gs=${a[k + 1]}; done
   step=$(awk -v g="$gs" -v f="$DP_STEP_FRAC" 'BEGIN { printf "%.4g", f * 3.56 * g / 3.9e-6 }')
   qs="$OUT/$name.quasi_static.json"
   t0=$(date +%s.%N)

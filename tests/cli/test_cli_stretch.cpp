@@ -10,7 +10,9 @@
 
 namespace {
 int run(const std::string& args, std::string* output = nullptr) {
-  const std::string out = ::testing::TempDir() + "/stretch_cli_out.txt";
+  // One file per test: ctest runs tests side by side, and a shared file mixes their outputs.
+  const std::string out = ::testing::TempDir() + "/stretch_cli_" +
+                          ::testing::UnitTest::GetInstance()->current_test_info()->name() + ".txt";
   const int status = std::system((std::string(PCRIT_EXE) + " " + args + " > " + out + " 2>&1").c_str());
   if (output) {
     std::ifstream in(out);

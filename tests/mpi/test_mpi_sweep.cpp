@@ -15,6 +15,8 @@
 #include <string>
 #include <thread>
 
+#include <nlohmann/json.hpp>
+
 #include "solver/critical/result_store.hpp"
 #include "tests/cli/cli_runner.hpp"
 
@@ -196,6 +198,34 @@ TEST(MpiSweep, ASweepStoppedAndRunAgainComputesOnlyWhatIsMissing) {
   for (std::size_t at = 0; (at = again.output.find("(stored)", at)) != std::string::npos; ++at) ++stored;
   EXPECT_EQ(stored, kept) << again.output;
   expect_serial(db);
+}
+
+// The coupled SPH–membrane model goes through the same dispatch: two short coupled runs (d = 0.3 R0,
+// to t_max = 2 ms, so each ends undecided after one run) store, on 2 ranks, the runs one process stores.
+TEST(MpiSweep, TheCoupledModelRunsOnRanksAsInOneProcess) {
+  const std::string args = "sweep --config " + source_path("data/scenes/wu2015.toml") +
+                           " --method sph --d-over-r0 0.3 --t-max-s 0.002 --undecided-retries 0 --progress-s 0 "
+                           "--grid w_um=2.4,3.0 --db ";
+  const std::string one = fresh_db("mpi_sph_serial.sqlite"), two = fresh_db("mpi_sph_ranks.sqlite");
+  const CliResult a = run_pcrit_with("env OMP_NUM_THREADS=1 ", args + one);
+  ASSERT_EQ(a.exit_code, 0) << a.output;
+  const CliResult b = run_pcrit_with(mpirun("sph"), args + two);
+  ASSERT_EQ(b.exit_code, 0) << b.output;
+  EXPECT_NE(b.output.find("2 points on 2 ranks"), std::string::npos) << b.output;
+  for (const auto& db : {one, two}) {
+    const auto rows = ResultStore(db).critical_rows();
+    ASSERT_EQ(rows.size(), 2u);
+    for (const auto& r : rows) EXPECT_EQ(r.result.status, "undecided");
+  }
+  // The runs themselves: the same simulated time to the last bit, point by point.
+  for (const auto& row : ResultStore(one).critical_rows()) {
+    const std::string key = nlohmann::json::parse(row.bisection_json).at("evaluation_key");
+    const auto x = ResultStore(one).evaluations(key), y = ResultStore(two).evaluations(key);
+    ASSERT_EQ(x.size(), 1u);
+    ASSERT_EQ(y.size(), 1u) << key;
+    EXPECT_EQ(x[0].t_sim_s, y[0].t_sim_s);
+    EXPECT_EQ(x[0].outcome, y[0].outcome);
+  }
 }
 
 }  // namespace
