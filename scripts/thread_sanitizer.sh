@@ -20,6 +20,7 @@ cmake --preset tsan > /dev/null
 cmake --build build-tsan -j "${JOBS:-$(nproc)}" --target unit_tests
 export OMP_TOOL_LIBRARIES=/usr/lib/llvm-14/lib/libarcher.so
 export ARCHER_OPTIONS=${ARCHER_OPTIONS:-verbose=1}
-export TSAN_OPTIONS=${TSAN_OPTIONS:-halt_on_error=1:second_deadlock_stack=1}
+# ignore_noninstrumented_modules: libomp itself is not instrumented (Archer's advice).
+export TSAN_OPTIONS=${TSAN_OPTIONS:-halt_on_error=1:second_deadlock_stack=1:ignore_noninstrumented_modules=1}
 export OMP_NUM_THREADS=4 OMP_WAIT_POLICY=PASSIVE
 ctest --test-dir build-tsan --output-on-failure -j "$(nproc)" -R "${TESTS:-.}" -L unit -E "NOT_BUILT" "$@"

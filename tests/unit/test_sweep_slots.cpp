@@ -104,7 +104,10 @@ TEST(SweepSlots, APointThatAlwaysDiesIsGivenUpUnstoredAndTheRestFinish) {
   EvaluatorFactory f = standin_factory(n);
   auto inner = f.make;
   f.make = [inner](const Scene& s) {
-    if (s.geometry.w_m < 2.0e-6) std::raise(SIGSEGV);
+    if (s.geometry.w_m < 2.0e-6) {
+      std::signal(SIGSEGV, SIG_DFL);  // a sanitizer's handler would turn the crash into an exit status
+      std::raise(SIGSEGV);
+    }
     return inner(s);
   };
   CriticalOptions o;
