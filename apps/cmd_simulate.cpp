@@ -8,6 +8,11 @@
 
 namespace pcrit::cli {
 
+namespace {
+constexpr double kStokesReynoldsMax = 0.1;           // the density scale's bound (scene key density-scale)
+constexpr double kWeakCompressibilityMachMax = 0.1;  // density errors ~Ma² ≤ 1 %
+}  // namespace
+
 Command register_simulate(CLI::App& app) {
   auto* sub = app.add_subcommand(
       "simulate",
@@ -45,6 +50,16 @@ Command register_simulate(CLI::App& app) {
                       << " winding checks differed; at samples " << s.fluid_crossings_deep << " deeper than the barrier's " << s.barrier_range_m * 1e6
                       << " µm; deepest " << s.max_crossing_depth_m * 1e6 << " µm), max |ΔA/A0| = "
                       << s.max_area_error << ", max |ΔV/V0| = " << s.max_volume_error << "\n";
+            // The numerical density and the reduced sound speed hold only in the Stokes, weakly
+            // compressible regime: a run outside it is still reported, with what would bring it back.
+            if (s.reynolds > kStokesReynoldsMax)
+              std::cerr << "pcrit: warning: Re = " << s.reynolds << " > " << kStokesReynoldsMax
+                        << ", outside the Stokes regime the numerical density is allowed in; --density-scale "
+                        << s.density_scale * kStokesReynoldsMax / s.reynolds << " or less keeps this run inside it\n";
+            if (s.mach > kWeakCompressibilityMachMax)
+              std::cerr << "pcrit: warning: Ma = " << s.mach << " > " << kWeakCompressibilityMachMax
+                        << ": the sound speed was set for a slower flow (density errors ~Ma² = " << s.mach * s.mach
+                        << "); a lower --mach-max gives a faster sound speed\n";
             return 0;
           }};
 }

@@ -1,0 +1,69 @@
+// Stiff cells and extreme channels through the static threshold (d = 0.3 R0, L-BFGS), as in
+// docs/results.md "Extreme cases": each decides with its area and volume kept, or is refused.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "tests/cli/cli_runner.hpp"
+
+namespace pcrit::test {
+namespace {
+
+struct Threshold {
+  int exit_code;
+  double dp_c_pa, max_area_change, max_volume_change;
+  std::string output;
+};
+
+// `pcrit quasi-static` ramped in 5 % of 3.56 G_s/R0 to the fold.
+Threshold static_threshold(const std::string& name, const std::string& options, double gs_n_per_m = 5e-6) {
+  const std::string json = ::testing::TempDir() + "extreme_" + name + ".json";
+  std::remove(json.c_str());
+  const double step = 0.05 * 3.56 * gs_n_per_m / 3.9e-6;
+  const CliResult r = run_pcrit("quasi-static --config " + source_path("data/scenes/wu2015.toml") +
+                                " --equilibrium-solver lbfgs --d-over-r0 0.3 --dp-max-pa 5000 --dp-step-pa " +
+                                std::to_string(step) + " " + options + " --json " + json);
+  Threshold t{r.exit_code, NAN, 0, 0, r.output};
+  std::ifstream in(json);
+  if (!in) return t;
+  const nlohmann::json j = nlohmann::json::parse(in);
+  t.dp_c_pa = j.at("dp_c_pa");
+  for (const auto& s : j.at("states")) {
+    t.max_area_change = std::max(t.max_area_change, std::abs(s.at("area_change").get<double>()));
+    t.max_volume_change = std::max(t.max_volume_change, std::abs(s.at("volume_change").get<double>()));
+  }
+  return t;
+}
+
+TEST(ExtremeCases, StiffMalariaCellsDecideWithTheirAreaAndVolumeKept) {
+  // Ring to schizont and beyond: 16, 53 and 100 µN/m. ΔP_c rises with G_s; the local-area and volume
+  // penalties keep the area within 1 % and the volume within 2 % all along the ramp.
+  double previous = 0;
+  for (double gs : {16e-6, 53e-6, 100e-6}) {
+    const Threshold t = static_threshold("gs" + std::to_string(gs), "--gs-n-per-m " + std::to_string(gs), gs);
+    ASSERT_EQ(t.exit_code, 0) << t.output;
+    ASSERT_TRUE(std::isfinite(t.dp_c_pa)) << t.output;
+    EXPECT_GT(t.dp_c_pa, previous) << gs;
+    EXPECT_LT(t.max_area_change, 0.01) << gs;
+    EXPECT_LT(t.max_volume_change, 0.02) << gs;
+    previous = t.dp_c_pa;
+  }
+  EXPECT_GT(previous, 10 * 4.56);  // a 20 × stiffer membrane needs well over 10 × the healthy pressure
+}
+
+TEST(ExtremeCases, BendingFromZeroToFiveTimesHealthyDecides) {
+  for (const char* kappa : {"0", "1e-18"}) {
+    const Threshold t = static_threshold(std::string("kappa") + kappa, std::string("--kappa-j ") + kappa);
+    ASSERT_EQ(t.exit_code, 0) << t.output;
+    EXPECT_TRUE(std::isfinite(t.dp_c_pa)) << t.output;
+    EXPECT_GT(t.dp_c_pa, 0.0);
+    EXPECT_LT(t.max_area_change, 0.02) << kappa;
+    EXPECT_LT(t.max_volume_change, 0.02) << kappa;
+  }
+}
+
+}  // namespace
+}  // namespace pcrit::test
