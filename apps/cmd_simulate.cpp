@@ -52,10 +52,16 @@ Command register_simulate(CLI::App& app) {
                       << s.max_area_error << ", max |ΔV/V0| = " << s.max_volume_error << "\n";
             // The numerical density and the reduced sound speed hold only in the Stokes, weakly
             // compressible regime: a run outside it is still reported, with what would bring it back.
-            if (s.reynolds > kStokesReynoldsMax)
+            if (s.reynolds > kStokesReynoldsMax) {
+              const double scale = s.density_scale * kStokesReynoldsMax / s.reynolds;
               std::cerr << "pcrit: warning: Re = " << s.reynolds << " > " << kStokesReynoldsMax
-                        << ", outside the Stokes regime the numerical density is allowed in; --density-scale "
-                        << s.density_scale * kStokesReynoldsMax / s.reynolds << " or less keeps this run inside it\n";
+                        << ", outside the Stokes regime the numerical density is allowed in; ";
+              if (scale >= 1)
+                std::cerr << "--density-scale " << scale << " or less keeps this run inside it\n";
+              else
+                std::cerr << "at the physical density Re would be " << s.reynolds_physical
+                          << ": the flow itself leaves it\n";
+            }
             if (s.mach > kWeakCompressibilityMachMax)
               std::cerr << "pcrit: warning: Ma = " << s.mach << " > " << kWeakCompressibilityMachMax
                         << ": the sound speed was set for a slower flow (density errors ~Ma² = " << s.mach * s.mach
