@@ -57,7 +57,8 @@ void expect_same_points(const std::map<std::string, StoredCritical>& got,
 // The serial sweep, once for both tests.
 const std::map<std::string, StoredCritical>& reference_points() {
   static const std::map<std::string, StoredCritical> ref = [] {
-    const std::string db = fresh_db("store_faults_reference.sqlite");
+    // One file per process: ctest runs each test in its own process, side by side.
+    const std::string db = fresh_db("store_faults_reference_" + std::to_string(getpid()) + ".sqlite");
     const CliResult r = run_pcrit(sweep_args(db));
     EXPECT_EQ(r.exit_code, 0) << r.output;
     return finished(db);

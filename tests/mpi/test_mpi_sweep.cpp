@@ -61,7 +61,8 @@ std::map<std::string, std::string> contents(const std::string& db) {
 
 const std::map<std::string, std::string>& serial() {
   static const std::map<std::string, std::string> ref = [] {
-    const std::string db = fresh_db("mpi_serial.sqlite");
+    // One file per process: ctest runs each test in its own process, side by side.
+    const std::string db = fresh_db("mpi_serial_" + std::to_string(getpid()) + ".sqlite");
     const CliResult r = run_pcrit_with("env OMP_NUM_THREADS=1 ", sweep_args(db));
     EXPECT_EQ(r.exit_code, 0) << r.output;
     return contents(db);
