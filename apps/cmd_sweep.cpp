@@ -144,7 +144,7 @@ Command register_sweep(CLI::App& app) {
             std::vector<SweepPointResult> results;
             bool swept = false;
 #ifdef PCRIT_WITH_MPI
-            std::optional<MpiSession> mpi;
+            std::optional<MpiWorld> mpi;
             if (started_by_mpirun()) {
               if (opts->dp_guess_learn)
                 throw InputError("--dp-guess-learn cannot run under mpirun: each point's first guess would depend on "

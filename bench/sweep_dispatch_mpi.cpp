@@ -54,7 +54,7 @@ int main(int argc, char** argv) {
   o.db_path = db;
   o.bisection.rel_tol = 0.01;
 
-  MpiSession mpi;
+  MpiWorld mpi;
   if (mpi.rank() != 0) {
     serve_points(points, f, 1);
     return 0;

@@ -43,15 +43,15 @@ bool started_by_mpirun() {
   return false;
 }
 
-MpiSession::MpiSession() {
+MpiWorld::MpiWorld() {
   MPI_Init(nullptr, nullptr);
   MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
   MPI_Comm_size(MPI_COMM_WORLD, &size_);
 }
 
-MpiSession::~MpiSession() { MPI_Finalize(); }
+MpiWorld::~MpiWorld() { MPI_Finalize(); }
 
-MpiPointExecutor::MpiPointExecutor(const MpiSession& mpi, const std::vector<GridPoint>& points,
+MpiPointExecutor::MpiPointExecutor(const MpiWorld& mpi, const std::vector<GridPoint>& points,
                                    const EvaluatorFactory& factory, int threads_per_point)
     : size_(mpi.size()), local_(points, factory, 1, threads_per_point), decoders_(mpi.size()) {}
 

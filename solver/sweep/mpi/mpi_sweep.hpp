@@ -14,12 +14,12 @@ namespace pcrit {
 // Whether this process was started by mpirun (read from the environment, before MPI_Init).
 bool started_by_mpirun();
 
-class MpiSession {
+class MpiWorld {
  public:
-  MpiSession();   // MPI_Init
-  ~MpiSession();  // MPI_Finalize
-  MpiSession(const MpiSession&) = delete;
-  MpiSession& operator=(const MpiSession&) = delete;
+  MpiWorld();   // MPI_Init
+  ~MpiWorld();  // MPI_Finalize
+  MpiWorld(const MpiWorld&) = delete;
+  MpiWorld& operator=(const MpiWorld&) = delete;
   int rank() const { return rank_; }
   int size() const { return size_; }
 
@@ -30,7 +30,7 @@ class MpiSession {
 // Rank 0's executor: slot 0 is its own forked child, slot k ≥ 1 is rank k.
 class MpiPointExecutor : public PointExecutor {
  public:
-  MpiPointExecutor(const MpiSession& mpi, const std::vector<GridPoint>& points, const EvaluatorFactory& factory,
+  MpiPointExecutor(const MpiWorld& mpi, const std::vector<GridPoint>& points, const EvaluatorFactory& factory,
                    int threads_per_point);
   ~MpiPointExecutor() override;  // tells every worker rank to stop
   int slots() const override { return size_; }
