@@ -7,49 +7,17 @@
 
 namespace pcrit {
 
+// Every setting, in the job's messages; all but the evaluation budget in the finished point's key.
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(BisectionOptions, initial_dp_pa, rel_tol, expand_factor, min_dp_pa, max_dp_pa,
+                                   undecided_retries, t_max_growth, max_evaluations)
+
 namespace {
-BisectionOptions effective_bisection(const Scene& scene, const CriticalOptions& o) {
-  BisectionOptions b = o.bisection;
-  // Quasi-static scaling ΔP_c = (G_s/R0) F with F = 3.56 at the paper's point (its 4.56 Pa at
-  // G_s = 5 µN/m, R0 = 3.9 µm).
-  if (o.initial_guess_pa)
-    b.initial_dp_pa = o.initial_guess_pa(scene);
-  else if (o.initial_from_scaling)
-    b.initial_dp_pa = 3.56 * scene.membrane.gs_n_per_m / scene.membrane.shape.r0_m;
-  return b;
-}
-
-nlohmann::json to_json(const BisectionOptions& b) {
-  return {{"initial_dp_pa", b.initial_dp_pa},     {"rel_tol", b.rel_tol},
-          {"expand_factor", b.expand_factor},     {"min_dp_pa", b.min_dp_pa},
-          {"max_dp_pa", b.max_dp_pa},             {"undecided_retries", b.undecided_retries},
-          {"t_max_growth", b.t_max_growth},       {"max_evaluations", b.max_evaluations}};
-}
-
-BisectionOptions bisection_from_json(const nlohmann::json& j) {
-  BisectionOptions b;
-  b.initial_dp_pa = j.at("initial_dp_pa");
-  b.rel_tol = j.at("rel_tol");
-  b.expand_factor = j.at("expand_factor");
-  b.min_dp_pa = j.at("min_dp_pa");
-  b.max_dp_pa = j.at("max_dp_pa");
-  b.undecided_retries = j.at("undecided_retries");
-  b.t_max_growth = j.at("t_max_growth");
-  b.max_evaluations = j.at("max_evaluations");
-  return b;
-}
-
 // The finished point's key: its evaluations' key and the bisection's settings (its evaluation
 // budget aside).
 std::string critical_key(const std::string& eval_key, const BisectionOptions& b, std::string* inputs) {
-  const nlohmann::json j = {{"evaluation_key", eval_key},
-                            {"rel_tol", b.rel_tol},
-                            {"initial_dp_pa", b.initial_dp_pa},
-                            {"expand_factor", b.expand_factor},
-                            {"min_dp_pa", b.min_dp_pa},
-                            {"max_dp_pa", b.max_dp_pa},
-                            {"undecided_retries", b.undecided_retries},
-                            {"t_max_growth", b.t_max_growth}};
+  nlohmann::json j = b;
+  j.erase("max_evaluations");
+  j["evaluation_key"] = eval_key;
   if (inputs) *inputs = j.dump();
   return fnv1a_hex(j.dump());
 }
@@ -76,13 +44,24 @@ class Reusing : public OutcomeEvaluator {
 };
 }  // namespace
 
+BisectionOptions point_bisection(const Scene& scene, const CriticalOptions& o) {
+  BisectionOptions b = o.bisection;
+  // Quasi-static scaling ΔP_c = (G_s/R0) F with F = 3.56 at the paper's point (its 4.56 Pa at
+  // G_s = 5 µN/m, R0 = 3.9 µm).
+  if (o.initial_guess_pa)
+    b.initial_dp_pa = o.initial_guess_pa(scene);
+  else if (o.initial_from_scaling)
+    b.initial_dp_pa = 3.56 * scene.membrane.gs_n_per_m / scene.membrane.shape.r0_m;
+  return b;
+}
+
 std::string failure_status(const NumericalError& e) { return std::string("numerical_failure (") + e.what() + ")"; }
 
 PointJob prepare_point(const Scene& scene, int index, const CriticalOptions& options, const EvaluatorFactory& factory,
                        const ResultStore* store) {
   PointJob job;
   job.index = index;
-  job.bisection = effective_bisection(scene, options);
+  job.bisection = point_bisection(scene, options);
   job.evaluation_key = evaluation_key(scene, factory.run_options, &job.evaluation_inputs);
   job.point_key = critical_key(job.evaluation_key, job.bisection, &job.point_inputs);
   if (store && options.use_cache && factory.evaluations_reusable)
@@ -104,7 +83,7 @@ nlohmann::json to_json(const PointJob& job) {
   nlohmann::json reusable = nlohmann::json::array();
   for (const auto& e : job.reusable) reusable.push_back(to_json(e));
   return {{"index", job.index},
-          {"bisection", to_json(job.bisection)},
+          {"bisection", job.bisection},
           {"evaluation_key", job.evaluation_key},
           {"point_key", job.point_key},
           {"reusable", reusable}};
@@ -113,7 +92,7 @@ nlohmann::json to_json(const PointJob& job) {
 PointJob point_job_from_json(const nlohmann::json& j) {
   PointJob job;
   job.index = j.at("index");
-  job.bisection = bisection_from_json(j.at("bisection"));
+  job.bisection = j.at("bisection").get<BisectionOptions>();
   job.evaluation_key = j.at("evaluation_key");
   job.point_key = j.at("point_key");
   for (const auto& e : j.at("reusable")) job.reusable.push_back(evaluation_from_json(e));

@@ -20,6 +20,10 @@ struct PointJob {
   std::vector<Evaluation> reusable;               // stored evaluations the bisection answers from
 };
 
+// The bisection's settings at `scene`: its first pressure from options.initial_guess_pa, else the
+// scaling estimate 3.56 G_s/R0 (unless options.initial_from_scaling is off).
+BisectionOptions point_bisection(const Scene& scene, const CriticalOptions& options);
+
 // Keys, first pressure and (when the factory's evaluations are reusable and options.use_cache)
 // the stored evaluations of `scene`. `store` may be null: no reuse.
 PointJob prepare_point(const Scene& scene, int index, const CriticalOptions& options, const EvaluatorFactory& factory,

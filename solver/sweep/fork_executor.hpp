@@ -37,7 +37,6 @@ class ForkExecutor : public PointExecutor {
   bool wait_raw(double timeout_s, const std::function<void(int slot, const std::string& line)>& on_line,
                 const std::function<void(int slot, const std::string& death)>& on_exit);
   bool busy(int slot) const { return children_.at(slot).pid > 0; }
-  pid_t pid(int slot) const { return children_.at(slot).pid; }
 
  private:
   struct Child {

@@ -36,8 +36,7 @@ class Sweep {
     if (executor.slots() > 1 && factory.expected_cost) {
       std::vector<double> cost(points.size());
       for (std::size_t i = 0; i < points.size(); ++i)
-        cost[i] = factory.expected_cost(points[i].scene, prepare_point(points[i].scene, static_cast<int>(i), options,
-                                                                       factory, nullptr).bisection);
+        cost[i] = factory.expected_cost(points[i].scene, point_bisection(points[i].scene, options));
       std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return cost[a] > cost[b]; });
     }
     queue_.assign(order.begin(), order.end());
