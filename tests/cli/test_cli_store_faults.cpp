@@ -14,24 +14,11 @@
 
 #include "solver/critical/result_store.hpp"
 #include "tests/cli/cli_runner.hpp"
+#include "tests/support/quasi_static_sweep_case.hpp"
+#include "tests/support/temp_db.hpp"
 
 namespace pcrit::test {
 namespace {
-
-const std::string kGrid = "\"t_um=3.0,3.6 w_um=2.1:3.0:0.3\"";  // 8 points
-constexpr std::size_t kPoints = 8;
-
-std::string sweep_args(const std::string& db) {
-  return "sweep --config " + source_path("data/scenes/wu2015.toml") +
-         " --method quasi-static --equilibrium-solver lbfgs --d-over-r0 0.3 --dp-step-pa 2 --tol 0.01 --grid " + kGrid +
-         " --db " + db;
-}
-
-std::string fresh_db(const std::string& name) {
-  const std::string p = ::testing::TempDir() + name;
-  for (const char* suffix : {"", "-wal", "-shm"}) std::remove((p + suffix).c_str());
-  return p;
-}
 
 // ΔP_c of every finished point, by the point's inputs.
 std::map<std::string, StoredCritical> finished(const std::string& db) {
@@ -58,7 +45,7 @@ void expect_same_points(const std::map<std::string, StoredCritical>& got,
 const std::map<std::string, StoredCritical>& reference_points() {
   static const std::map<std::string, StoredCritical> ref = [] {
     // One file per process: ctest runs each test in its own process, side by side.
-    const std::string db = fresh_db("store_faults_reference_" + std::to_string(getpid()) + ".sqlite");
+    const std::string db = temp_db("store_faults_reference_" + std::to_string(getpid()) + ".sqlite");
     const CliResult r = run_pcrit(sweep_args(db));
     EXPECT_EQ(r.exit_code, 0) << r.output;
     return finished(db);
@@ -85,7 +72,7 @@ int wait_exit(pid_t pid) {
 TEST(StoreFaults, TwoSweepsWritingOneDatabaseLoseNothing) {
   const auto& ref = reference_points();
   ASSERT_EQ(ref.size(), kPoints);
-  const std::string db = fresh_db("store_faults_shared.sqlite");
+  const std::string db = temp_db("store_faults_shared.sqlite");
   const pid_t a = start_pcrit(sweep_args(db), ::testing::TempDir() + "store_faults_a.log");
   const pid_t b = start_pcrit(sweep_args(db), ::testing::TempDir() + "store_faults_b.log");
   EXPECT_EQ(wait_exit(a), 0);
@@ -95,7 +82,7 @@ TEST(StoreFaults, TwoSweepsWritingOneDatabaseLoseNothing) {
 
 TEST(StoreFaults, ASweepKilledAndRunAgainRecomputesOnlyWhatWasLost) {
   const auto& ref = reference_points();
-  const std::string db = fresh_db("store_faults_killed.sqlite");
+  const std::string db = temp_db("store_faults_killed.sqlite");
   const pid_t pid = start_pcrit(sweep_args(db), ::testing::TempDir() + "store_faults_killed.log");
   // Kill it once some points have finished, mid-way through the next.
   std::size_t done = 0;

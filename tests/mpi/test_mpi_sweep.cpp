@@ -19,30 +19,17 @@
 
 #include "solver/critical/result_store.hpp"
 #include "tests/cli/cli_runner.hpp"
+#include "tests/support/quasi_static_sweep_case.hpp"
+#include "tests/support/temp_db.hpp"
 
 namespace pcrit::test {
 namespace {
-
-const std::string kGrid = "\"t_um=3.0,3.6 w_um=2.1:3.0:0.3\"";  // 8 points
-constexpr std::size_t kPoints = 8;
-
-std::string sweep_args(const std::string& db) {
-  return "sweep --config " + source_path("data/scenes/wu2015.toml") +
-         " --method quasi-static --equilibrium-solver lbfgs --d-over-r0 0.3 --dp-step-pa 2 --tol 0.01 --grid " + kGrid +
-         " --db " + db;
-}
 
 // mpirun as root (the CI machine) on 2 ranks whatever the core count; `tag` marks the job's
 // processes (their environment), so that a test finds its own.
 std::string mpirun(const std::string& tag) {
   return "env OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 PCRIT_TEST_TAG=" + tag + " timeout 600 " +
          PCRIT_MPIEXEC + " --oversubscribe -x PCRIT_TEST_TAG -np 2 ";
-}
-
-std::string fresh_db(const std::string& name) {
-  const std::string p = ::testing::TempDir() + name;
-  for (const char* suffix : {"", "-wal", "-shm"}) std::remove((p + suffix).c_str());
-  return p;
 }
 
 // Every finished point and every evaluation, by the inputs they stand for, without wall times.
@@ -62,7 +49,7 @@ std::map<std::string, std::string> contents(const std::string& db) {
 const std::map<std::string, std::string>& serial() {
   static const std::map<std::string, std::string> ref = [] {
     // One file per process: ctest runs each test in its own process, side by side.
-    const std::string db = fresh_db("mpi_serial_" + std::to_string(getpid()) + ".sqlite");
+    const std::string db = temp_db("mpi_serial_" + std::to_string(getpid()) + ".sqlite");
     const CliResult r = run_pcrit_with("env OMP_NUM_THREADS=1 ", sweep_args(db));
     EXPECT_EQ(r.exit_code, 0) << r.output;
     return contents(db);
@@ -149,7 +136,7 @@ struct BackgroundJob {
 };
 
 TEST(MpiSweep, TwoRanksStoreWhatTheSerialSweepStores) {
-  const std::string db = fresh_db("mpi_two_ranks.sqlite");
+  const std::string db = temp_db("mpi_two_ranks.sqlite");
   const CliResult r = run_pcrit_with(mpirun("plain"), sweep_args(db));
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("8 points on 2 ranks, 1 thread(s) each"), std::string::npos) << r.output;
@@ -158,7 +145,7 @@ TEST(MpiSweep, TwoRanksStoreWhatTheSerialSweepStores) {
 }
 
 TEST(MpiSweep, AComputationKilledOnOneRankIsFinishedByAnother) {
-  const std::string db = fresh_db("mpi_killed.sqlite");
+  const std::string db = temp_db("mpi_killed.sqlite");
   BackgroundJob job(mpirun("killed"), sweep_args(db));
   const CliResult& r = job.result;
   pid_t victim = -1;
@@ -176,7 +163,7 @@ TEST(MpiSweep, AComputationKilledOnOneRankIsFinishedByAnother) {
 }
 
 TEST(MpiSweep, ASweepStoppedAndRunAgainComputesOnlyWhatIsMissing) {
-  const std::string db = fresh_db("mpi_stopped.sqlite");
+  const std::string db = temp_db("mpi_stopped.sqlite");
   BackgroundJob job(mpirun("stopped"), sweep_args(db));
   const CliResult& first = job.result;
   // Stop the job (SIGTERM to its mpirun, as a batch system does at its time limit) once a few
@@ -207,7 +194,7 @@ TEST(MpiSweep, TheCoupledModelRunsOnRanksAsInOneProcess) {
   const std::string args = "sweep --config " + source_path("data/scenes/wu2015.toml") +
                            " --method sph --d-over-r0 0.3 --t-max-s 0.002 --undecided-retries 0 --progress-s 0 "
                            "--grid w_um=2.4,3.0 --db ";
-  const std::string one = fresh_db("mpi_sph_serial.sqlite"), two = fresh_db("mpi_sph_ranks.sqlite");
+  const std::string one = temp_db("mpi_sph_serial.sqlite"), two = temp_db("mpi_sph_ranks.sqlite");
   const CliResult a = run_pcrit_with("env OMP_NUM_THREADS=1 ", args + one);
   ASSERT_EQ(a.exit_code, 0) << a.output;
   const CliResult b = run_pcrit_with(mpirun("sph"), args + two);

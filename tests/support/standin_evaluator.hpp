@@ -2,12 +2,12 @@
 // A stand-in forward model with a known ΔP_c, for tests of the bisection, its store and sweeps.
 #include <gtest/gtest.h>
 
-#include <cstdio>
 #include <memory>
 #include <string>
 
 #include "solver/common/interrupt.hpp"
 #include "solver/critical/critical_pressure.hpp"
+#include "tests/support/temp_db.hpp"
 
 namespace pcrit {
 
@@ -41,12 +41,6 @@ inline EvaluatorFactory standin_factory(Counter& counter) {
   f.make = [&counter](const Scene& s) { return std::make_unique<Eval>(standin_dp_c(s), counter); };
   f.run_options = {{"model", "standin"}};
   return f;
-}
-
-inline std::string temp_db(const std::string& name) {
-  const std::string p = ::testing::TempDir() + name;
-  for (const char* suffix : {"", "-wal", "-shm"}) std::remove((p + suffix).c_str());
-  return p;
 }
 
 }  // namespace pcrit

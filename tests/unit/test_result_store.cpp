@@ -5,6 +5,7 @@
 
 #include "solver/critical/critical_pressure.hpp"
 #include "solver/critical/result_store.hpp"
+#include "tests/support/temp_db.hpp"
 #include "solver/scene/scene_fields.hpp"
 #include "solver/scene/scene_json.hpp"
 
@@ -23,14 +24,6 @@ class Counting : public OutcomeEvaluator {
   }
   int runs = 0;
 };
-
-std::string temp_db(const std::string& name) {
-  const std::string p = ::testing::TempDir() + name;
-  std::remove(p.c_str());
-  std::remove((p + "-wal").c_str());
-  std::remove((p + "-shm").c_str());
-  return p;
-}
 
 TEST(ResultStore, EvaluationsComeBackExactlyAcrossReopenUnderTheirKey) {
   const std::string db = temp_db("cache_hit.db");
