@@ -34,8 +34,11 @@ Command register_geometry(CLI::App& app) {
             std::printf("  unit length L            %8.3f µm\n", funnel.length_m() * um);
             std::printf("  chamber width W          %8.3f µm\n", funnel.chamber_width_m() * um);
             std::printf("  taper start width        %8.3f µm\n", funnel.taper_start_width_m() * um);
+            std::printf("  taper wall angle         %8.3f°\n", funnel.taper_wall_angle_deg());
             std::printf("  upstream shoulder        %8.3f µm\n", funnel.upstream_shoulder_m() * um);
             std::printf("  downstream shoulder      %8.3f µm\n", funnel.downstream_shoulder_m() * um);
+            std::printf("  tip corner radius        %8.3f µm (narrowest at x = %.3f µm)\n", funnel.tip_radius_m() * um,
+                        funnel.narrowest_x_m() * um);
             std::printf("  fluid volume (analytic)  %8.2f µm³\n", funnel.fluid_volume_m3() * 1e18);
             std::printf("  fluid volume (seeded)    %8.2f µm³ (%+.2f %%)\n", seeded_volume * 1e18,
                         100.0 * (seeded_volume / funnel.fluid_volume_m3() - 1.0));
@@ -49,8 +52,11 @@ Command register_geometry(CLI::App& app) {
                 {"unit_length_m", funnel.length_m()},
                 {"chamber_width_m", funnel.chamber_width_m()},
                 {"taper_start_width_m", funnel.taper_start_width_m()},
+                {"taper_wall_angle_deg", funnel.taper_wall_angle_deg()},
                 {"upstream_shoulder_m", funnel.upstream_shoulder_m()},
                 {"downstream_shoulder_m", funnel.downstream_shoulder_m()},
+                {"tip_radius_m", funnel.tip_radius_m()},
+                {"narrowest_x_m", funnel.narrowest_x_m()},
                 {"fluid_volume_m3", funnel.fluid_volume_m3()},
                 {"seeded_fluid_volume_m3", seeded_volume},
                 {"wall_depth_m", depth},

@@ -20,7 +20,7 @@ mkdir -p docs/data "$out"
 cases="default:: kd10:--kd-over-gs:10 kd1000:--kd-over-gs:1000 kv100:--kv-over-gs-per-r0:100
 kv10000:--kv-over-gs-per-r0:10000 kappa0:--kappa-j:0 wallrange0.3:--wall-range-max-um:0.3
 wallrange0.05:--wall-range-max-um:0.05"
-echo "case,option,value,dp_c_pa,bracket_lo_pa,bracket_hi_pa,wall_s" > "$csv"
+echo "case,option,value,dp_c_pa,bracket_lo_pa,bracket_hi_pa,wall_s,error_pa" > "$csv"
 for c in $cases; do
   IFS=: read -r name option value <<< "$c"
   json=$out/d${d}_$name.json

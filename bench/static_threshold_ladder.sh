@@ -9,7 +9,7 @@ points=${POINTS:-"3.0:2.4 3.0:1.8 3.6:3.0"}
 out=build/static_threshold_ladder
 csv=docs/data/static_threshold_ladder.csv
 mkdir -p "$out" docs/data
-echo "t_um,w_um,d_over_r0,dp_c_pa,bracket_lo_pa,bracket_hi_pa,wall_s" > "$csv"
+echo "t_um,w_um,d_over_r0,dp_c_pa,bracket_lo_pa,bracket_hi_pa,wall_s,error_pa" > "$csv"
 for p in $points; do
   t=${p%%:*}; w=${p#*:}
   for d in $ds; do

@@ -10,9 +10,28 @@ namespace pcrit {
 Funnel::Funnel(const GeometryParams& p) : p_(p) {
   length_ = p.l1_m + p.l2_m + p.l3_m;
   chamber_width_ = p.w_m + p.chamber_extra_m;
-  tan_angle_ = std::tan(p.taper_angle_deg * M_PI / 180.0);
-  taper_start_width_ = p.w_m + 2.0 * p.l2_m * tan_angle_;
   taper_start_x_ = p.l3_m + p.l1_m;
+  const double rho = p.tip_radius_m;
+  const double entry_y = 0.5 * p.w_m + p.l2_m * std::tan(p.taper_angle_deg * M_PI / 180.0);
+  taper_start_width_ = 2.0 * entry_y;
+  // The taper wall runs from the paper's entry (x_ts, w/2 + l2 tanθ) tangent to the circle of radius ρ
+  // about (L − ρ, w/2 + ρ), whose lowest point is w/2 and which touches the face x = L at its top:
+  // its angle exceeds θ by the angle the circle subtends from the entry (ρ = 0: exactly θ).
+  const double dx = p.l2_m - rho, dy = rho - (entry_y - 0.5 * p.w_m);
+  const double angle = std::asin(rho / std::hypot(dx, dy)) - std::atan2(dy, dx);
+  tan_angle_ = std::tan(angle);
+  arc_start_x_ = length_ - rho * (1.0 + std::sin(angle));
+  taper_at_tip_ = entry_y - p.l2_m * tan_angle_;
+}
+
+double Funnel::taper_profile(double x) const {
+  if (x < arc_start_x_) return taper_at_tip_ + (length_ - x) * tan_angle_;
+  const double rho = p_.tip_radius_m, u = x - (length_ - rho);
+  return 0.5 * p_.w_m + rho - std::sqrt(std::max(0.0, rho * rho - u * u));
+}
+
+double Funnel::taper_half_width_m(double x) const {
+  return x < narrowest_x_m() ? taper_profile(x) : 0.5 * p_.w_m;
 }
 
 double Funnel::wrap_x(double x) const {
@@ -25,7 +44,7 @@ double Funnel::wrap_x(double x) const {
 double Funnel::half_width_m(double x) const {
   const double xw = wrap_x(x);
   if (xw < taper_start_x_) return 0.5 * chamber_width_;
-  return 0.5 * p_.w_m + (length_ - xw) * tan_angle_;
+  return taper_profile(xw);
 }
 
 namespace {
@@ -56,21 +75,40 @@ double Funnel::side_sdf_m(double x, double y, double* gx, double* gy) const {
   const double xw = wrap_x(x);
   const double ay = std::abs(y);
   const double half_w = 0.5 * chamber_width_;
-  const std::array<std::array<double, 2>, 5> v = {{{0.0, half_w},
+  // The polyline from the chamber to the tip, the tip's arc (v[3] to v[4]; one point when ρ = 0),
+  // and the expansion face.
+  const double rho = p_.tip_radius_m, cx = length_ - rho, cy = 0.5 * p_.w_m + rho;
+  const std::array<std::array<double, 2>, 6> v = {{{0.0, half_w},
                                                    {taper_start_x_, half_w},
                                                    {taper_start_x_, 0.5 * taper_start_width_},
-                                                   {length_, 0.5 * p_.w_m},
+                                                   {arc_start_x_, taper_profile(arc_start_x_)},
+                                                   {length_, cy},
                                                    {length_, half_w}}};
+  const double arc_from = -0.5 * M_PI - std::atan(tan_angle_);  // the angle of v[3] seen from the centre
   double dist = std::numeric_limits<double>::max(), ux = 0, uy = 1;
   for (int k = -1; k <= 1; ++k) {
     const double off = k * length_;
     for (std::size_t i = 0; i + 1 < v.size(); ++i) {
+      if (i == 3) continue;  // the arc, below
       double sx, sy;
       const double di = segment_distance(xw, ay, v[i][0] + off, v[i][1], v[i + 1][0] + off, v[i + 1][1], sx, sy);
       if (di < dist) {
         dist = di;
         ux = sx;
         uy = sy;
+      }
+    }
+    if (rho > 0.0) {
+      const double rx = xw - (cx + off), ry = ay - cy, rn = std::hypot(rx, ry);
+      const double di = std::abs(rn - rho);
+      if (di < dist && rn > 0.0) {
+        const double phi = std::atan2(ry, rx);
+        if (phi >= arc_from && phi <= 0.0) {  // the closest point lies on the arc
+          const double sign = rn > rho ? 1.0 : -1.0;
+          dist = di;
+          ux = sign * rx / rn;
+          uy = sign * ry / rn;
+        }
       }
     }
   }
@@ -113,8 +151,16 @@ Vec3 Funnel::normal(const Vec3& p) const {
 }
 
 double Funnel::fluid_volume_m3() const {
-  const double a = taper_start_x_;
-  return p_.t_m * (a * chamber_width_ + p_.l2_m * (p_.w_m + p_.l2_m * tan_angle_));
+  // Twice the area under the upper wall: the chambers, the straight taper and the arc, where
+  // ∫ √(ρ² − u²) du = (u √(ρ² − u²) + ρ² asin(u/ρ)) / 2.
+  const double rho = p_.tip_radius_m, angle = std::atan(tan_angle_);
+  const double straight = arc_start_x_ - taper_start_x_;
+  const double taper = straight * taper_at_tip_ +
+                       0.5 * tan_angle_ * ((length_ - taper_start_x_) * (length_ - taper_start_x_) -
+                                           (length_ - arc_start_x_) * (length_ - arc_start_x_));
+  const double circle = 0.5 * rho * rho * (0.5 * M_PI + std::sin(angle) * std::cos(angle) + angle);
+  const double arc = (0.5 * p_.w_m + rho) * (length_ - arc_start_x_) - circle;
+  return p_.t_m * (taper_start_x_ * chamber_width_ + 2.0 * (taper + arc));
 }
 
 }  // namespace pcrit

@@ -5,6 +5,11 @@
 // (z in [-T/2, T/2]). One unit is laid out so that the chamber where the cell starts is
 // contiguous:  [0, l3) exit chamber of the previous unit, [l3, l3+l1) entrance chamber,
 // [l3+l1, L) taper narrowing from w + 2 l2 tanθ to w; the tip (sudden expansion) is at x = L ≡ 0.
+// With a tip radius ρ > 0 the tip's corner is a circular arc tangent to the taper wall and to the
+// expansion face, whose lowest point is w/2 at x = L − ρ; the taper wall still starts at the width
+// w + 2 l2 tanθ and meets the arc, so its angle is slightly steeper than θ (15.4° for ρ = 1 µm).
+#include <cmath>
+
 #include "solver/common/types.hpp"
 #include "solver/geometry/geometry_params.hpp"
 
@@ -20,6 +25,9 @@ class Funnel {
   double chamber_width_m() const { return chamber_width_; }    // W = w + chamber_extra
   double tip_width_m() const { return p_.w_m; }                // w
   double taper_start_width_m() const { return taper_start_width_; }  // w + 2 l2 tanθ
+  double taper_wall_angle_deg() const { return std::atan(tan_angle_) * 180.0 / M_PI; }  // θ, or steeper with ρ > 0
+  double tip_radius_m() const { return p_.tip_radius_m; }
+  double narrowest_x_m() const { return length_ - p_.tip_radius_m; }  // where the half-width is w/2
   double upstream_shoulder_m() const { return 0.5 * (chamber_width_ - taper_start_width_); }
   double downstream_shoulder_m() const { return 0.5 * (chamber_width_ - p_.w_m); }
   double taper_start_x_m() const { return taper_start_x_; }    // l3 + l1
@@ -30,6 +38,9 @@ class Funnel {
   double wrap_x(double x) const;
   // Half of the channel width at x (any x; wrapped).
   double half_width_m(double x) const;
+  // The taper's half-width at an unwrapped x: continued straight upstream of the taper's start and
+  // held at w/2 downstream of the narrowest section (the profile the sealed cross-section follows).
+  double taper_half_width_m(double x) const;
   // Signed distance to the wall: < 0 in the fluid, > 0 in the solid. Exact (Euclidean).
   // With `grad`, also its gradient (unit length except on the medial axis and the slab's
   // edges, where it is that of the nearest piece).
@@ -44,7 +55,11 @@ class Funnel {
 
  private:
   GeometryParams p_;
+  // The taper wall continued to x = L has half-width taper_at_tip_ and slope −tan_angle_; the arc
+  // has its centre at (length_ − ρ, w/2 + ρ) and meets the taper wall at x = arc_start_x_.
+  double taper_profile(double x) const;
   double length_, chamber_width_, taper_start_width_, taper_start_x_, tan_angle_;
+  double taper_at_tip_, arc_start_x_;
 };
 
 }  // namespace pcrit

@@ -10,6 +10,7 @@ struct GeometryParams {
   double l3_m = 4.4e-6;             // exit chamber length
   double taper_angle_deg = 14.0;    // angle of each taper wall with the x axis
   double chamber_extra_m = 9.6e-6;  // shoulder rule: chamber width W = w + chamber_extra
+  double tip_radius_m = 1.0e-6;     // radius of the tip's rounded corner (0: sharp); w stays the narrowest width
 };
 
 }  // namespace pcrit

@@ -10,8 +10,8 @@ namespace pcrit {
 
 SealedPressure::SealedPressure(const Funnel& funnel, const SealedPressureParams& p) : funnel_(funnel), p_(p) {
   // A_ch on a grid one unit up- and downstream of the cell's unit: the reachable width 2 (h − r_c)
-  // times the reachable thickness T − 2 r_c, with h the taper's half-width continued straight past the
-  // tip and linearly upstream of the taper's start. A seal is a contact with the taper's walls; a
+  // times the reachable thickness T − 2 r_c, with h the taper's half-width held at w/2 past the
+  // narrowest section and continued linearly upstream of the taper's start. A seal is a contact with the taper's walls; a
   // vertex rounding the tip's corner may still count as one, but the fluid beyond the tip is
   // downstream of it, so the sealed cross-section there is the tip's, not the expansion's.
   const double length = funnel_.length_m();
@@ -20,13 +20,11 @@ SealedPressure::SealedPressure(const Funnel& funnel, const SealedPressureParams&
   dx_ = 0.005 * p_.spacing_m;
   const auto n = static_cast<std::size_t>(std::ceil((x1 - x0_) / dx_)) + 1;
   const double thickness = std::max(0.0, funnel_.thickness_m() - 2.0 * p_.range_m);
-  const double tan_angle = (0.5 * funnel_.taper_start_width_m() - 0.5 * funnel_.tip_width_m()) /
-                           (funnel_.tip_x_m() - funnel_.taper_start_x_m());
   area_.resize(n);
   volume_.assign(n, 0.0);
   for (std::size_t i = 0; i < n; ++i) {
     const double x = x0_ + static_cast<double>(i) * dx_;
-    const double h = 0.5 * funnel_.tip_width_m() + std::max(0.0, funnel_.tip_x_m() - x) * tan_angle;
+    const double h = funnel_.taper_half_width_m(x);
     area_[i] = 2.0 * std::max(0.0, h - p_.range_m) * thickness;
     if (i > 0) volume_[i] = volume_[i - 1] + 0.5 * dx_ * (area_[i - 1] + area_[i]);
   }
@@ -95,9 +93,9 @@ bool SealedPressure::seal_m(const Vec3List& x, double& s, Vec3List* grad) const 
     return false;
   }
   for (Side& sd : side) sd.value = sd.m + tau * std::log(sd.sum);
-  // The smaller side, and never past the tip: a vertex rounding the tip's corner touches it, but the
-  // pressure step sits at the narrowest section the walls close.
-  const double tip = funnel_.tip_x_m();
+  // The smaller side, and never past the narrowest section: a vertex rounding the tip's corner
+  // touches it, but the pressure step sits at the narrowest section the walls close.
+  const double tip = funnel_.narrowest_x_m();
   const double low = std::min({side[0].value, side[1].value, tip});
   const double e0 = std::exp(-(side[0].value - low) / tau), e1 = std::exp(-(side[1].value - low) / tau),
                e2 = std::exp(-(tip - low) / tau);

@@ -31,6 +31,8 @@ std::vector<NumericField> make_numeric_fields() {
       [](Scene& s) -> double& { return s.geometry.taper_angle_deg; });
   add("chamber-extra-um", "shoulder rule: chamber width W = w + this [µm]", kUm, 0.5, 100.0,
       [](Scene& s) -> double& { return s.geometry.chamber_extra_m; });
+  add("tip-radius-um", "radius of the funnel tip's rounded corner [µm] (0: sharp; w stays the narrowest width)", kUm, 0.0,
+      2.0, [](Scene& s) -> double& { return s.geometry.tip_radius_m; });
   // Cell shape, Eq. (7), and membrane moduli, Eqs. (2)–(5).
   add("r0-um", "cell radius R0 in Eq. (7) [µm]", kUm, 1.0, 10.0,
       [](Scene& s) -> double& { return s.membrane.shape.r0_m; });
@@ -128,6 +130,12 @@ void validate_scene(const Scene& scene_in) {
                      " leaves a negative upstream shoulder for --l2-um = " + short_number(g.l2_m / kUm) +
                      " and --taper-angle-deg = " + short_number(g.taper_angle_deg) + ": allowed range [" +
                      short_number(2.0 * narrowing_um) + ", 100] µm");
+  // The tip's arc lies within the taper and below the top of the expansion face.
+  const double rho_um = g.tip_radius_m / kUm, angle = g.taper_angle_deg * M_PI / 180.0;
+  const double rho_max_um = std::min(g.l2_m / kUm / (1.0 + std::sin(angle)), 0.5 * g.chamber_extra_m / kUm);
+  if (rho_um > rho_max_um)
+    throw InputError("--tip-radius-um = " + short_number(rho_um) + " does not fit the taper (--l2-um, --taper-angle-deg) and the " +
+                     "expansion face (--chamber-extra-um): allowed range [0, " + short_number(rho_max_um) + "] µm");
   // The cell (diameter 2 R0) starts in the chamber formed by l3 + l1 and the width W.
   const double diameter_um = 2.0 * shape.r0_m / kUm;
   if ((g.l1_m + g.l3_m) / kUm < diameter_um + 2.0 * scene.d_over_r0 * shape.r0_m / kUm)

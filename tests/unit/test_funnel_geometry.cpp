@@ -14,7 +14,12 @@ namespace {
 constexpr double um = 1e-6;
 const double kTan14 = std::tan(14.0 * M_PI / 180.0);
 
-GeometryParams paper() { return GeometryParams{}; }  // T = 3, w = 2.4, l = 7.6/12/4.4 µm, 14°
+// T = 3, w = 2.4, l = 7.6/12/4.4 µm, 14°, with the sharp tip whose distances are checked by hand below.
+GeometryParams paper() {
+  GeometryParams p;
+  p.tip_radius_m = 0.0;
+  return p;
+}
 
 TEST(FunnelGeometry, DerivedDimensionsFollowTheShoulderRule) {
   for (double w : {1.8, 2.4, 3.0}) {
@@ -61,11 +66,15 @@ TEST(FunnelGeometry, SdfInTheTaperAt14Degrees) {
   EXPECT_NEAR(f.normal(on_wall - 0.1 * um * n).dot(n), 1.0, 1e-6);
 }
 
-TEST(FunnelGeometry, SdfGradientIsTheCentralDifferenceOfTheSdf) {
+class SdfGradient : public ::testing::TestWithParam<double> {};
+
+TEST_P(SdfGradient, IsTheCentralDifferenceOfTheSdf) {
   // The analytic gradient (closest wall point) against central differences of the exact sdf,
   // at points of the fluid and the solid near the walls, skipping the medial axis and the
-  // slab's edges, where the sdf has a kink and no gradient.
-  const Funnel f(paper());
+  // slab's edges, where the sdf has a kink and no gradient; with a sharp and a rounded tip.
+  GeometryParams p = paper();
+  p.tip_radius_m = GetParam() * um;
+  const Funnel f(p);
   std::srand(7);
   auto u = [] { return std::rand() / double(RAND_MAX); };
   int checked = 0;
@@ -92,6 +101,71 @@ TEST(FunnelGeometry, SdfGradientIsTheCentralDifferenceOfTheSdf) {
     ++checked;
   }
   EXPECT_EQ(checked, 500);
+}
+
+INSTANTIATE_TEST_SUITE_P(TipRadii, SdfGradient, ::testing::Values(0.0, 0.5, 1.0));
+
+TEST(FunnelGeometry, RoundedTipKeepsTheNarrowestWidthAndIsTangentToBothWalls) {
+  GeometryParams p = paper();
+  p.t_m = 50 * um;
+  const double rho = 1.0 * um;
+  p.tip_radius_m = rho;
+  const Funnel f(p);
+  const double L = 24 * um;
+  // The narrowest half-width, found by scanning, is w/2 at x = L − ρ.
+  double hmin = 1.0, xmin = 0.0;
+  for (int i = 0; i <= 200000; ++i) {
+    const double x = 12 * um + i * (12 * um / 200000);
+    if (f.half_width_m(x - 1e-15) < hmin) { hmin = f.half_width_m(x - 1e-15); xmin = x; }
+  }
+  EXPECT_NEAR(hmin, 1.2 * um, 1e-12);
+  EXPECT_NEAR(xmin, L - rho, 1e-10);
+  EXPECT_NEAR(f.narrowest_x_m(), L - rho, 1e-18);
+  // The taper still starts at the paper's width; its wall meets the arc at a steeper angle.
+  EXPECT_NEAR(f.taper_start_width_m(), (2.4 + 2 * 12 * kTan14) * um, 1e-15);
+  const double angle = f.taper_wall_angle_deg() * M_PI / 180.0, tan_wall = std::tan(angle);
+  EXPECT_NEAR(f.taper_wall_angle_deg(), 15.39, 0.01);
+  EXPECT_NEAR(f.half_width_m(12 * um + 1e-12), f.taper_start_width_m() / 2, 1e-12);
+  // Tangent to the taper wall: value and slope continuous where the arc starts.
+  const double xa = L - rho * (1 + std::sin(angle)), e = 1e-9 * um;
+  EXPECT_NEAR(f.half_width_m(xa - e), f.half_width_m(xa + e), 3 * e * tan_wall);
+  const double slope_before = (f.half_width_m(xa - e) - f.half_width_m(xa - 2 * e)) / e;
+  const double slope_after = (f.half_width_m(xa + 2 * e) - f.half_width_m(xa + e)) / e;
+  EXPECT_NEAR(slope_before, -tan_wall, 1e-4);
+  EXPECT_NEAR(slope_after, -tan_wall, 1e-4);
+  EXPECT_NEAR(f.half_width_m(18 * um) - f.half_width_m(19 * um), tan_wall * um, 1e-15);
+  // Points along a normal of the arc, 0.1 µm either side of it (centre (L − ρ, w/2 + ρ)).
+  for (double deg : {-100.0, -90.0, -45.0, -10.0}) {
+    const double a = deg * M_PI / 180.0;
+    const Vec3 dir(std::cos(a), std::sin(a), 0);
+    const Vec3 centre(L - rho, 1.2 * um + rho, 0);
+    EXPECT_NEAR(f.sdf(centre + (rho + 0.1 * um) * dir), -0.1 * um, 1e-12) << deg;
+    EXPECT_NEAR(f.sdf(centre + (rho - 0.1 * um) * dir), 0.1 * um, 1e-12) << deg;
+    EXPECT_NEAR(f.normal(centre + (rho + 0.1 * um) * dir).dot(-dir), 1.0, 1e-9) << deg;
+  }
+  // The sealed profile holds w/2 past the narrowest section and follows the taper before it.
+  EXPECT_NEAR(f.taper_half_width_m(L + 3 * um), 1.2 * um, 1e-18);
+  EXPECT_NEAR(f.taper_half_width_m(L - 0.5 * rho), 1.2 * um, 1e-18);
+  EXPECT_NEAR(f.taper_half_width_m(18 * um), f.half_width_m(18 * um), 1e-18);
+  EXPECT_NEAR(f.taper_half_width_m(6 * um), f.half_width_m(18 * um) + 12 * um * tan_wall, 1e-15);
+}
+
+TEST(FunnelGeometry, RoundedTipFluidVolumeIsTheQuadratureOfTheHalfWidth) {
+  for (double rho : {0.0, 0.5, 1.0, 2.0}) {
+    GeometryParams p = paper();
+    p.tip_radius_m = rho * um;
+    const Funnel f(p);
+    // Simpson's rule on 2 T ∫ h(x) dx over one unit, split at the taper's start (h jumps there).
+    auto simpson = [&](double a, double b) {
+      const int n = 200000;
+      const double hstep = (b - a) / n;
+      double sum = f.half_width_m(a + 1e-18) + f.half_width_m(b - 1e-18);
+      for (int i = 1; i < n; ++i) sum += (i % 2 ? 4.0 : 2.0) * f.half_width_m(a + i * hstep);
+      return sum * hstep / 3.0;
+    };
+    const double v = 2.0 * p.t_m * (simpson(0.0, 12 * um) + simpson(12 * um, 24 * um));
+    EXPECT_NEAR(v / f.fluid_volume_m3(), 1.0, 1e-9) << "rho = " << rho;
+  }
 }
 
 TEST(FunnelGeometry, SdfAtTheTipAndTheExpansionCorners) {

@@ -95,7 +95,7 @@ TEST(QuasiStaticPush, StartsTouchingBothSideWallsAndRestsAtZeroPressure) {
 
 // The sealed-pressure work Π_p (sealed_pressure.hpp): its force is −∇Π_p by central differences, for
 // a cell squeezed into the taper with vertices rounding the tip's corner (where the seal is clamped
-// to the tip and the contact weights change fastest).
+// to the narrowest section and the contact weights change fastest).
 TEST(SealedPressure, ForceIsMinusTheGradientOfItsPotential) {
   Scene scene;
   scene.d_over_r0 = 0.3;
@@ -105,9 +105,9 @@ TEST(SealedPressure, ForceIsMinusTheGradientOfItsPotential) {
   const Funnel& funnel = push.funnel();
   const double d = scene.spacing_m(), rc = push.wall_range_m();
   const SealedPressure sealed(funnel, SealedPressureParams{rc, 0.25 * d, d, 0.25 * d, 0.05 * d});
-  // A loaded equilibrium near the threshold: its front is past the tip and its seal at the tip.
+  // A loaded equilibrium near the threshold: its front is past the narrowest section, its seal there.
   Vec3List x = push.start_m();
-  for (double dp = 2.0; dp <= 16.0; dp += 2.0) {
+  for (double dp = 2.0; dp <= 6.0; dp += 2.0) {
     const QuasiStaticState s = push.solve(dp, x);
     ASSERT_EQ(s.outcome, QuasiStaticOutcome::Blocked) << dp;
     x = s.x_m;
@@ -117,11 +117,11 @@ TEST(SealedPressure, ForceIsMinusTheGradientOfItsPotential) {
   for (auto& p : x) p += 0.02 * d * Vec3(u(rng), u(rng), u(rng));
   double front = -1e9;
   for (const auto& p : x) front = std::max(front, p.x());
-  EXPECT_GT(front, funnel.tip_x_m());
+  EXPECT_GT(front, funnel.narrowest_x_m());
   double seal = 0;
   ASSERT_TRUE(sealed.seal_m(x, seal));
-  EXPECT_LE(seal, funnel.tip_x_m());
-  EXPECT_GT(seal, funnel.tip_x_m() - 2 * d);
+  EXPECT_LE(seal, funnel.narrowest_x_m());
+  EXPECT_GT(seal, funnel.narrowest_x_m() - 2 * d);
   const double dp = 10.0;
   Vec3List f(x.size(), Vec3::Zero());
   sealed(push.membrane().mesh(), dp, x, f);
