@@ -70,10 +70,14 @@ void add_quasi_static_options(CLI::App* sub, QuasiStaticEvaluatorOptions& e, boo
   sub->add_option_function<std::string>(
          "--equilibrium-solver",
          [&o](const std::string& v) { o.solver = v == "lbfgs" ? EquilibriumSolver::Lbfgs : EquilibriumSolver::Fire; },
-         "fire (default): damped dynamics with the seal re-read at every step (a follower load); lbfgs: "
-         "minimise one potential, the sealed-pressure work with a smooth seal (docs/model.md, "
+         "lbfgs (default): minimise one potential, the sealed-pressure work with a smooth seal; fire: damped "
+         "dynamics with the seal re-read at every step (a follower load, not a potential; docs/model.md, "
          "\"The quasi-static push\")")
       ->check(CLI::IsMember({"fire", "lbfgs"}))->group(g);
+  sub->add_option("--max-volume-change", o.max_volume_change,
+                  "largest |V/V0 − 1| of an equilibrium or a passage; beyond it the push stops with exit 3 "
+                  "(volume_drift): a cell that passes by giving up volume is not the scene's cell [1]")
+      ->check(CLI::Range(1e-3, 0.5))->capture_default_str()->group(g);
   sub->add_option("--fire-steps", o.max_evaluations, "FIRE steps (or L-BFGS evaluations) per ΔP before it is undecided")
       ->check(CLI::Range(1000, 10000000))->capture_default_str()->group(g);
   sub->add_flag("--cold-ramp{false}", e.warm_start,

@@ -19,7 +19,7 @@ Command register_critical(CLI::App& app) {
   auto scene = std::make_shared<Scene>();
   auto opts = std::make_shared<CriticalCliOptions>();
   auto json_path = std::make_shared<std::string>();
-  auto replicas = std::make_shared<int>(1);
+  auto replicas = std::make_shared<int>(0);  // 0: 5 with --method quasi-static, 1 with sph
   add_scene_options(sub, scene);
   add_run_options(sub, opts->coupled.run);
   add_critical_options(sub, *opts);
@@ -27,12 +27,13 @@ Command register_critical(CLI::App& app) {
   sub->add_option("--replicas", *replicas,
                   "quasi-static: ΔP_c with the cell's mesh turned by k · 90°/N about its axis, k = 0 … N−1; prints "
                   "their mean and its standard error dp_c_error_pa, the mesh's share of the error at this d "
-                  "(docs/model.md, \"Mesh scatter\")")
-      ->check(CLI::Range(1, 32))->capture_default_str()->group("Quasi-static push");
+                  "(docs/model.md, \"The quasi-static push\"); default 5 with --method quasi-static, 1 with sph")
+      ->check(CLI::Range(1, 32))->group("Quasi-static push");
   add_json_option(sub, *json_path);
   return {sub, [=]() {
             validate_scene(*scene);
             finish_critical_options(*opts);
+            if (*replicas == 0) *replicas = opts->method == "quasi-static" ? 5 : 1;
             if (*replicas > 1 && opts->method != "quasi-static")
               throw InputError("--replicas: above 1 only with --method quasi-static (allowed: 1 with --method sph)");
             const auto t0 = std::chrono::steady_clock::now();

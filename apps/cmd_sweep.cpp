@@ -159,7 +159,7 @@ Command register_sweep(CLI::App& app) {
               }
               MpiPointExecutor ranks(*mpi, points, factory, *threads);
               std::fprintf(stderr, "sweep: %zu points on %d ranks, %d thread(s) each\n", points.size(), mpi->size(),
-                           *threads);
+                           *threads > 0 ? *threads : omp_get_max_threads());
               results = run_sweep(points, opts->critical, factory, ranks, tell);
               swept = true;
             }

@@ -16,7 +16,7 @@ for p in $points; do
     json=$out/t${t}_w${w}_d$d.json
     rm -f "$json"
     OMP_NUM_THREADS=${OMP_NUM_THREADS:-1} ./build/pcrit critical --config data/scenes/wu2015.toml --method quasi-static \
-      --equilibrium-solver lbfgs --dp-step-pa 2 --tol 1e-3 --no-cache --t-um "$t" --w-um "$w" --d-over-r0 "$d" \
+      --equilibrium-solver lbfgs --replicas 1 --dp-step-pa 2 --tol 1e-3 --no-cache --t-um "$t" --w-um "$w" --d-over-r0 "$d" \
       --json "$json" > /dev/null || echo "static_threshold_ladder: T $t, w $w, d $d: pcrit exited with status $?" >&2
     python3 bench/critical_json_row.py "$json" "$t" "$w" "$d" >> "$csv"
     tail -1 "$csv"

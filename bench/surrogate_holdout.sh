@@ -14,7 +14,8 @@ for p in "2.8 1.85 2e-19" "3.2 2.45 2e-19" "3.7 3.05 2e-19" "2.8 2.75 1e-19" "3.
   set -- $p
   j=build/holdout/t$1_w$2_k$3.json
   OMP_NUM_THREADS=${OMP_NUM_THREADS:-1} ./build/pcrit critical --config data/scenes/wu2015.toml --method quasi-static \
-    --d-over-r0 0.2 --dp-step-pa 2 --tol 0.02 --t-um $1 --w-um $2 --kappa-j $3 \
+    --equilibrium-solver fire --tip-radius-um 0 --replicas 1 --d-over-r0 0.2 --dp-step-pa 2 --tol 0.02 \
+    --t-um $1 --w-um $2 --kappa-j $3 \
     --db build/holdout/holdout.sqlite --json $j > /dev/null
   direct=$(python3 -c "import json; print(json.load(open('$j'))['dp_c_pa'])")
   wall=$(python3 -c "import json; print(json.load(open('$j'))['wall_s'])")

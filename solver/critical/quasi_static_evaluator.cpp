@@ -65,6 +65,7 @@ nlohmann::json to_json(const QuasiStaticOptions& o) {
           {"step_width_over_d", o.step_width_over_d},
           {"residual_over_gs_d", o.residual_over_gs_d},
           {"unplugged_volume_fraction", o.unplugged_volume_fraction},
+          {"max_volume_change", o.max_volume_change},
           {"max_evaluations", o.max_evaluations},
           {"stall_window", o.stall_window},
           {"stall_over_d", o.stall_over_d},

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <string>
 
@@ -113,8 +114,19 @@ WallRepulsionParams QuasiStaticPush::wall_at(double dp_pa) const {
 }
 
 QuasiStaticState QuasiStaticPush::solve(double dp_pa, const Vec3List& x0, double budget_factor) const {
-  return o_.solver == EquilibriumSolver::Fire ? relax_fire(dp_pa, x0, budget_factor)
-                                              : minimise_sealed_potential(dp_pa, x0, budget_factor);
+  QuasiStaticState s = o_.solver == EquilibriumSolver::Fire ? relax_fire(dp_pa, x0, budget_factor)
+                                                            : minimise_sealed_potential(dp_pa, x0, budget_factor);
+  // A cell that holds or passes only by giving up volume is not the cell of the scene: a red cell
+  // keeps its volume through a transit, and k_v is a penalty, not a constraint.
+  if (std::abs(s.volume_change) > o_.max_volume_change) {
+    char detail[256];
+    std::snprintf(detail, sizeof detail,
+                  "the cell's volume changed by %+.1f %% at ΔP = %.4g Pa (%s), beyond the %.1f %% allowed "
+                  "(--max-volume-change); a stiffer --kv-over-gs-per-r0 holds it",
+                  100.0 * s.volume_change, dp_pa, to_string(s.outcome), 100.0 * o_.max_volume_change);
+    throw NumericalError("volume_drift", s.evaluations, detail);
+  }
+  return s;
 }
 
 QuasiStaticState QuasiStaticPush::minimise_sealed_potential(double dp_pa, const Vec3List& x0, double budget_factor) const {

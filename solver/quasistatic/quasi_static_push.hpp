@@ -37,11 +37,12 @@ enum class EquilibriumSolver { Lbfgs, Fire };
 const char* to_string(EquilibriumSolver s);
 
 struct QuasiStaticOptions {
-  EquilibriumSolver solver = EquilibriumSolver::Fire;
+  EquilibriumSolver solver = EquilibriumSolver::Lbfgs;
   MembraneWallRule wall;                // same rule and defaults as the coupled run
   double seal_margin_over_d = 0.25;     // side gap counted as sealed: r_c + margin
   double step_width_over_d = 0.25;      // smoothing of the pressure step (upstream_volume.hpp)
   double residual_over_gs_d = 1e-3;     // equilibrium: largest vertex residual < this · G_s d
+  double max_volume_change = 0.05;      // |V/V0 − 1| beyond this: NumericalError "volume_drift"
   double unplugged_volume_fraction = 0.01;  // passed also when the front is past the tip and
                                             //   less than this part of V lies upstream of the seal
   int max_evaluations = 300000;         // FIRE steps or L-BFGS evaluations per ΔP; more: "undecided"

@@ -143,7 +143,7 @@ TEST(SweepCli, QuasiStaticSweepWritesASurrogateTable) {
   EXPECT_EQ(r.output.find("converged\n"), std::string::npos) << "a point was recomputed: " << r.output;
   // The table as each point's first guess: the first pressure tried is 0.9 × its ΔP_c there.
   r = run_pcrit("critical --config " + source_path("data/scenes/wu2015.toml") +
-                " --d-over-r0 0.3 --method quasi-static --dp-step-pa 2 --tol 0.05 --t-um 3.0 --w-um 2.7 --kappa-j "
+                " --d-over-r0 0.3 --method quasi-static --replicas 1 --dp-step-pa 2 --tol 0.05 --t-um 3.0 --w-um 2.7 --kappa-j "
                 "2e-19 --dp-guess-table " + dir + "qs_table.csv --dp-guess-scale 0.9 --expand-factor 1.2 --json " + dir +
                 "qs_guess.json");
   ASSERT_EQ(r.exit_code, 0) << r.output;

@@ -221,7 +221,9 @@ TEST(MembraneBarrier, NextToASharpEdgeOrVertexPushesEachParticleTowardsItsOwnSid
 }
 
 TEST(WallRepulsion, ForceIsMinusTheEnergyGradient) {
-  const Funnel funnel{GeometryParams{}};
+  GeometryParams sharp;  // the taper wall at exactly 14° (a rounded tip steepens it)
+  sharp.tip_radius_m = 0.0;
+  const Funnel funnel{sharp};
   const WallRepulsion wall(funnel, {0.3e-6, 1e-4});
   // Near the top wall; near the taper wall; far from all; in the corner of the taper wall and
   // the bottom wall, 0.1 µm from each (both push: the sum of the two walls' repulsions).

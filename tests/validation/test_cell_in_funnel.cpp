@@ -68,7 +68,7 @@ TEST(CoarseCellRun, RigidCellBlocksAtTheTaper) {
   s.membrane.gs_n_per_m *= 100;
   s.membrane.kappa_j *= 100;
   s.fluid.mu_in_pa_s = s.fluid.mu_out_pa_s;
-  s.fluid.density_scale = 2.5;  // Re ≤ 0.1 at 50 Pa (0.115 measured at 3.0)
+  s.fluid.density_scale = 2.4;  // Re ≤ 0.1 at 50 Pa (0.1002 measured at 2.5, 0.115 at 3.0)
   RunOptions o;
   o.t_max_s = 0.03;
   // 20 τ, not the 100 τ default: under 100 τ the blocked cell sits at 50 Pa

@@ -65,5 +65,15 @@ TEST(ExtremeCases, BendingFromZeroToFiveTimesHealthyDecides) {
   }
 }
 
+// A 1 µm pore is narrower than the cell can pass while keeping its volume: with k_v a penalty the push
+// would pass at ≈ 78 Pa having lost 7 % of it, a quiet wrong answer. It must be refused instead.
+TEST(ExtremeCases, ACellThatPassesOnlyByGivingUpVolumeIsRefused) {
+  const Threshold t = static_threshold("w1", "--w-um 1.0");
+  EXPECT_EQ(t.exit_code, 3) << t.output;
+  EXPECT_NE(t.output.find("volume_drift"), std::string::npos) << t.output;
+  EXPECT_NE(t.output.find("--max-volume-change"), std::string::npos) << t.output;
+  EXPECT_EQ(t.output.find("ΔP_c ="), std::string::npos) << t.output;
+}
+
 }  // namespace
 }  // namespace pcrit::test

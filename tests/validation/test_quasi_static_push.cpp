@@ -9,8 +9,10 @@
 using namespace pcrit;
 
 namespace {
+// The follower load relaxed by FIRE; the last test checks the default, the sealed-pressure potential.
 QuasiStaticOptions coarse_options() {
   QuasiStaticOptions o;
+  o.solver = EquilibriumSolver::Fire;
   o.dp_step_pa = 2.0;
   return o;
 }
