@@ -5,7 +5,8 @@
 # - one coupled run at 1.25 × that threshold (or the case's own ΔP), to T_MAX: outcome, dt, membrane
 #   sub-steps, wall time, the worst area and volume error, the fluid crossings.
 # Both at D (default 0.3 R0), one thread each, one case after the other. Resumable: a case already in
-# the CSV is not run again. Writes docs/data/extreme_cases.csv; the runs' JSON go to $OUT.
+# the CSV is not run again. Writes docs/data/extreme_cases.csv; the runs' JSON go to $OUT. STATIC_ONLY=1
+# runs the static threshold alone (then name another CSV).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 D=${D:-0.3}
@@ -72,8 +73,9 @@ PY
   if [ -z "$dp" ]; then
     dp=$(awk -v h="$s_hi" 'BEGIN { if (h == "" || h + 0 <= 0) print ""; else printf "%.4g", 1.25 * h }')
   fi
-  if [ -z "$dp" ]; then
-    echo "$name,\"$args\",$qs_exit,$s_dpc,$s_lo,$s_hi,$qs_wall,$s_area,$s_vol,$s_strain,,,,,,,,,,,,,,no static threshold to drive at" >> "$csv"
+  if [ -n "${STATIC_ONLY:-}" ] || [ -z "$dp" ]; then
+    why="no static threshold to drive at"; [ -n "${STATIC_ONLY:-}" ] && why="static threshold only"
+    echo "$name,\"$args\",$qs_exit,$s_dpc,$s_lo,$s_hi,$qs_wall,$s_area,$s_vol,$s_strain,,,,,,,,,,,,,,$why" >> "$csv"
     continue
   fi
   sim="$OUT/$name.simulate.json"
