@@ -72,7 +72,7 @@ void add_quasi_static_options(CLI::App* sub, QuasiStaticEvaluatorOptions& e, boo
          [&o](const std::string& v) { o.solver = v == "lbfgs" ? EquilibriumSolver::Lbfgs : EquilibriumSolver::Fire; },
          "lbfgs (default): minimise one potential, the sealed-pressure work with a smooth seal; fire: damped "
          "dynamics with the seal re-read at every step (a follower load, not a potential; docs/model.md, "
-         "\"The quasi-static push\")")
+         "\"The static threshold\")")
       ->check(CLI::IsMember({"fire", "lbfgs"}))->group(g);
   sub->add_option("--max-volume-change", o.max_volume_change,
                   "largest |V/V0 − 1| of an equilibrium or a passage; beyond it the push stops with exit 3 "

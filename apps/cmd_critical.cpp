@@ -27,7 +27,7 @@ Command register_critical(CLI::App& app) {
   sub->add_option("--replicas", *replicas,
                   "quasi-static: ΔP_c with the cell's mesh turned by k · 90°/N about its axis, k = 0 … N−1; prints "
                   "their mean and its standard error dp_c_error_pa, the mesh's share of the error at this d "
-                  "(docs/model.md, \"The quasi-static push\"); default 5 with --method quasi-static, 1 with sph")
+                  "(docs/model.md, \"The static threshold\"); default 5 with --method quasi-static, 1 with sph")
       ->check(CLI::Range(1, 32))->group("Quasi-static push");
   add_json_option(sub, *json_path);
   return {sub, [=]() {

@@ -1,10 +1,10 @@
 #pragma once
 // ΔP_c of one cell with its mesh in several orientations about the cell's axis of symmetry.
 //
-// At a fixed spacing d the threshold depends on where the vertices sit against the walls (a vertex
-// catches on the tip's corner before it slides round it), so one orientation gives one sample of
-// that scatter. The replicas' mean is the estimate; their spread is the mesh's share of the error at
-// this d (docs/model.md, "Mesh scatter").
+// At a fixed spacing d the threshold depends on where the vertices sit against the walls (rows of
+// vertices catch and slip as they slide over them), so one orientation gives one sample of that
+// scatter. The replicas' mean is the estimate; their spread is the mesh's share of the error at this
+// d (docs/model.md, "The static threshold").
 #include <functional>
 #include <nlohmann/json.hpp>
 #include <vector>

@@ -24,6 +24,20 @@ Funnel::Funnel(const GeometryParams& p) : p_(p) {
   taper_at_tip_ = entry_y - p.l2_m * tan_angle_;
 }
 
+double Funnel::max_tip_radius_m(const GeometryParams& p) {
+  const double rise = p.l2_m * std::tan(p.taper_angle_deg * M_PI / 180.0);  // entry above the tip
+  auto fits = [&](double rho) {
+    const double dx = p.l2_m - rho, dy = rho - rise, dist = std::hypot(dx, dy);
+    if (dx <= 0.0 || dist <= rho) return false;
+    const double angle = std::asin(rho / dist) - std::atan2(dy, dx);
+    return rho * (1.0 + std::sin(angle)) < p.l2_m;
+  };
+  double lo = 0.0, hi = 0.5 * p.chamber_extra_m;
+  if (fits(hi)) return hi;
+  for (int k = 0; k < 60; ++k) (fits(0.5 * (lo + hi)) ? lo : hi) = 0.5 * (lo + hi);
+  return lo;
+}
+
 double Funnel::taper_profile(double x) const {
   if (x < arc_start_x_) return taper_at_tip_ + (length_ - x) * tan_angle_;
   const double rho = p_.tip_radius_m, u = x - (length_ - rho);

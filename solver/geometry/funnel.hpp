@@ -18,6 +18,9 @@ namespace pcrit {
 class Funnel {
  public:
   explicit Funnel(const GeometryParams& p);
+  // The largest tip radius whose arc fits: below the top of the expansion face, and meeting the taper
+  // wall (drawn from the taper's entry) downstream of the taper's start.
+  static double max_tip_radius_m(const GeometryParams& p);
 
   const GeometryParams& params() const { return p_; }
   double length_m() const { return length_; }                 // L = l1 + l2 + l3

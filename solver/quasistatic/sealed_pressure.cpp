@@ -11,9 +11,9 @@ namespace pcrit {
 SealedPressure::SealedPressure(const Funnel& funnel, const SealedPressureParams& p) : funnel_(funnel), p_(p) {
   // A_ch on a grid one unit up- and downstream of the cell's unit: the reachable width 2 (h − r_c)
   // times the reachable thickness T − 2 r_c, with h the taper's half-width held at w/2 past the
-  // narrowest section and continued linearly upstream of the taper's start. A seal is a contact with the taper's walls; a
-  // vertex rounding the tip's corner may still count as one, but the fluid beyond the tip is
-  // downstream of it, so the sealed cross-section there is the tip's, not the expansion's.
+  // narrowest section and continued linearly upstream of the taper's start. A seal is a contact with
+  // the taper's walls; a vertex rounding the tip's corner may still count as one, but the fluid beyond
+  // the narrowest section is downstream of it, so the sealed cross-section there is the narrowest one.
   const double length = funnel_.length_m();
   x0_ = -length;
   const double x1 = 2.0 * length;

@@ -5,6 +5,7 @@
 #include "solver/common/errors.hpp"
 #include "solver/common/format.hpp"
 #include "solver/common/types.hpp"
+#include "solver/geometry/funnel.hpp"
 
 namespace pcrit {
 
@@ -131,8 +132,7 @@ void validate_scene(const Scene& scene_in) {
                      " and --taper-angle-deg = " + short_number(g.taper_angle_deg) + ": allowed range [" +
                      short_number(2.0 * narrowing_um) + ", 100] µm");
   // The tip's arc lies within the taper and below the top of the expansion face.
-  const double rho_um = g.tip_radius_m / kUm, angle = g.taper_angle_deg * M_PI / 180.0;
-  const double rho_max_um = std::min(g.l2_m / kUm / (1.0 + std::sin(angle)), 0.5 * g.chamber_extra_m / kUm);
+  const double rho_um = g.tip_radius_m / kUm, rho_max_um = Funnel::max_tip_radius_m(g) / kUm;
   if (rho_um > rho_max_um)
     throw InputError("--tip-radius-um = " + short_number(rho_um) + " does not fit the taper (--l2-um, --taper-angle-deg) and the " +
                      "expansion face (--chamber-extra-um): allowed range [0, " + short_number(rho_max_um) + "] µm");

@@ -57,6 +57,15 @@ TEST(GeometryCli, RangeIsInTheMessage) {
   EXPECT_NE(r.output.find("30"), std::string::npos) << r.output;
 }
 
+TEST(GeometryCli, ATipRadiusThatDoesNotFitTheTaperIsRefusedWithItsRange) {
+  // A 1 µm taper cannot hold a 1 µm arc; 0.5 µm fits (the largest is found from the taper's geometry).
+  const CliResult r = run_pcrit("geometry --l2-um 1 --tip-radius-um 1");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("--tip-radius-um = 1 does not fit"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("allowed range [0, "), std::string::npos) << r.output;
+  EXPECT_EQ(run_pcrit("geometry --l2-um 1 --tip-radius-um 0.5").exit_code, 0);
+}
+
 TEST(GeometryCli, CommandLineWinsOverSceneFile) {
   const std::string json = ::testing::TempDir() + "geom_override.json";
   const CliResult r = run_pcrit("geometry --config " + source_path("data/scenes/wu2015.toml") +
