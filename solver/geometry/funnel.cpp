@@ -7,32 +7,42 @@
 
 namespace pcrit {
 
+namespace {
+// The angle with the x axis of the taper wall drawn from the entry, `rise` above the tip and l2 upstream
+// of it, tangent to the circle of radius ρ about (L − ρ, w/2 + ρ), whose lowest point is w/2 and which
+// touches the face x = L at its top: θ plus the angle the circle subtends from the entry (ρ = 0: θ).
+// NaN where the entry lies inside the circle or not upstream of it.
+double tangent_wall_angle(double l2, double rise, double rho) {
+  const double dx = l2 - rho, dy = rho - rise, dist = std::hypot(dx, dy);
+  if (dx <= 0.0 || dist <= rho) return std::numeric_limits<double>::quiet_NaN();
+  return std::asin(rho / dist) - std::atan2(dy, dx);
+}
+}  // namespace
+
 Funnel::Funnel(const GeometryParams& p) : p_(p) {
   length_ = p.l1_m + p.l2_m + p.l3_m;
   chamber_width_ = p.w_m + p.chamber_extra_m;
   taper_start_x_ = p.l3_m + p.l1_m;
   const double rho = p.tip_radius_m;
   const double entry_y = 0.5 * p.w_m + p.l2_m * std::tan(p.taper_angle_deg * M_PI / 180.0);
+  // The taper starts at the paper's width w + 2 l2 tanθ and runs tangent to the tip's arc.
   taper_start_width_ = 2.0 * entry_y;
-  // The taper wall runs from the paper's entry (x_ts, w/2 + l2 tanθ) tangent to the circle of radius ρ
-  // about (L − ρ, w/2 + ρ), whose lowest point is w/2 and which touches the face x = L at its top:
-  // its angle exceeds θ by the angle the circle subtends from the entry (ρ = 0: exactly θ).
-  const double dx = p.l2_m - rho, dy = rho - (entry_y - 0.5 * p.w_m);
-  const double angle = std::asin(rho / std::hypot(dx, dy)) - std::atan2(dy, dx);
-  tan_angle_ = std::tan(angle);
-  arc_start_x_ = length_ - rho * (1.0 + std::sin(angle));
+  wall_angle_ = tangent_wall_angle(p.l2_m, entry_y - 0.5 * p.w_m, rho);
+  tan_angle_ = std::tan(wall_angle_);
+  sin_angle_ = std::sin(wall_angle_);
+  cos_angle_ = std::cos(wall_angle_);
+  arc_start_x_ = length_ - rho * (1.0 + sin_angle_);
   taper_at_tip_ = entry_y - p.l2_m * tan_angle_;
+  arc_start_y_ = taper_profile(arc_start_x_);
 }
 
 double Funnel::max_tip_radius_m(const GeometryParams& p) {
-  const double rise = p.l2_m * std::tan(p.taper_angle_deg * M_PI / 180.0);  // entry above the tip
+  const double rise = p.l2_m * std::tan(p.taper_angle_deg * M_PI / 180.0);
   auto fits = [&](double rho) {
-    const double dx = p.l2_m - rho, dy = rho - rise, dist = std::hypot(dx, dy);
-    if (dx <= 0.0 || dist <= rho) return false;
-    const double angle = std::asin(rho / dist) - std::atan2(dy, dx);
-    return rho * (1.0 + std::sin(angle)) < p.l2_m;
+    const double angle = tangent_wall_angle(p.l2_m, rise, rho);
+    return std::isfinite(angle) && rho * (1.0 + std::sin(angle)) < p.l2_m;  // the arc starts in the taper
   };
-  double lo = 0.0, hi = 0.5 * p.chamber_extra_m;
+  double lo = 0.0, hi = 0.5 * p.chamber_extra_m;  // the arc's top w/2 + ρ below the chamber's wall
   if (fits(hi)) return hi;
   for (int k = 0; k < 60; ++k) (fits(0.5 * (lo + hi)) ? lo : hi) = 0.5 * (lo + hi);
   return lo;
@@ -95,10 +105,9 @@ double Funnel::side_sdf_m(double x, double y, double* gx, double* gy) const {
   const std::array<std::array<double, 2>, 6> v = {{{0.0, half_w},
                                                    {taper_start_x_, half_w},
                                                    {taper_start_x_, 0.5 * taper_start_width_},
-                                                   {arc_start_x_, taper_profile(arc_start_x_)},
+                                                   {arc_start_x_, arc_start_y_},
                                                    {length_, cy},
                                                    {length_, half_w}}};
-  const double arc_from = -0.5 * M_PI - std::atan(tan_angle_);  // the angle of v[3] seen from the centre
   double dist = std::numeric_limits<double>::max(), ux = 0, uy = 1;
   for (int k = -1; k <= 1; ++k) {
     const double off = k * length_;
@@ -116,8 +125,9 @@ double Funnel::side_sdf_m(double x, double y, double* gx, double* gy) const {
       const double rx = xw - (cx + off), ry = ay - cy, rn = std::hypot(rx, ry);
       const double di = std::abs(rn - rho);
       if (di < dist && rn > 0.0) {
-        const double phi = std::atan2(ry, rx);
-        if (phi >= arc_from && phi <= 0.0) {  // the closest point lies on the arc
+        // The closest point lies on the arc: r below the centre and counter-clockwise of the direction
+        // (−sin, −cos) of the wall angle, in which the centre sees v[3].
+        if (ry <= 0.0 && cos_angle_ * rx - sin_angle_ * ry >= 0.0) {
           const double sign = rn > rho ? 1.0 : -1.0;
           dist = di;
           ux = sign * rx / rn;
@@ -167,12 +177,12 @@ Vec3 Funnel::normal(const Vec3& p) const {
 double Funnel::fluid_volume_m3() const {
   // Twice the area under the upper wall: the chambers, the straight taper and the arc, where
   // ∫ √(ρ² − u²) du = (u √(ρ² − u²) + ρ² asin(u/ρ)) / 2.
-  const double rho = p_.tip_radius_m, angle = std::atan(tan_angle_);
+  const double rho = p_.tip_radius_m;
   const double straight = arc_start_x_ - taper_start_x_;
   const double taper = straight * taper_at_tip_ +
                        0.5 * tan_angle_ * ((length_ - taper_start_x_) * (length_ - taper_start_x_) -
                                            (length_ - arc_start_x_) * (length_ - arc_start_x_));
-  const double circle = 0.5 * rho * rho * (0.5 * M_PI + std::sin(angle) * std::cos(angle) + angle);
+  const double circle = 0.5 * rho * rho * (0.5 * M_PI + sin_angle_ * cos_angle_ + wall_angle_);
   const double arc = (0.5 * p_.w_m + rho) * (length_ - arc_start_x_) - circle;
   return p_.t_m * (taper_start_x_ * chamber_width_ + 2.0 * (taper + arc));
 }

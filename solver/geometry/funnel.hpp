@@ -28,7 +28,7 @@ class Funnel {
   double chamber_width_m() const { return chamber_width_; }    // W = w + chamber_extra
   double tip_width_m() const { return p_.w_m; }                // w
   double taper_start_width_m() const { return taper_start_width_; }  // w + 2 l2 tanθ
-  double taper_wall_angle_deg() const { return std::atan(tan_angle_) * 180.0 / M_PI; }  // θ, or steeper with ρ > 0
+  double taper_wall_angle_deg() const { return wall_angle_ * 180.0 / M_PI; }  // θ, or steeper with ρ > 0
   double tip_radius_m() const { return p_.tip_radius_m; }
   double narrowest_x_m() const { return length_ - p_.tip_radius_m; }  // where the half-width is w/2
   double upstream_shoulder_m() const { return 0.5 * (chamber_width_ - taper_start_width_); }
@@ -58,11 +58,11 @@ class Funnel {
 
  private:
   GeometryParams p_;
-  // The taper wall continued to x = L has half-width taper_at_tip_ and slope −tan_angle_; the arc
-  // has its centre at (length_ − ρ, w/2 + ρ) and meets the taper wall at x = arc_start_x_.
+  // The taper wall, at wall_angle_ to the x axis, continued to x = L has half-width taper_at_tip_; the
+  // arc has its centre at (length_ − ρ, w/2 + ρ) and meets the taper wall at (arc_start_x_, arc_start_y_).
   double taper_profile(double x) const;
-  double length_, chamber_width_, taper_start_width_, taper_start_x_, tan_angle_;
-  double taper_at_tip_, arc_start_x_;
+  double length_, chamber_width_, taper_start_width_, taper_start_x_, wall_angle_, tan_angle_, sin_angle_, cos_angle_;
+  double taper_at_tip_, arc_start_x_, arc_start_y_;
 };
 
 }  // namespace pcrit

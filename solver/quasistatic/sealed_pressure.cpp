@@ -95,10 +95,10 @@ bool SealedPressure::seal_m(const Vec3List& x, double& s, Vec3List* grad) const 
   for (Side& sd : side) sd.value = sd.m + tau * std::log(sd.sum);
   // The smaller side, and never past the narrowest section: a vertex rounding the tip's corner
   // touches it, but the pressure step sits at the narrowest section the walls close.
-  const double tip = funnel_.narrowest_x_m();
-  const double low = std::min({side[0].value, side[1].value, tip});
+  const double narrowest = funnel_.narrowest_x_m();
+  const double low = std::min({side[0].value, side[1].value, narrowest});
   const double e0 = std::exp(-(side[0].value - low) / tau), e1 = std::exp(-(side[1].value - low) / tau),
-               e2 = std::exp(-(tip - low) / tau);
+               e2 = std::exp(-(narrowest - low) / tau);
   s = low - tau * std::log(e0 + e1 + e2);
   bool clamped = false;
   if (s < x0_) {
