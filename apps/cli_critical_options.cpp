@@ -63,10 +63,6 @@ void add_quasi_static_options(CLI::App* sub, QuasiStaticEvaluatorOptions& e, boo
                   "load for every ΔP of the push [G_s/R0]")
       ->check(CLI::Range(1.0, 1e5))->capture_default_str()->group(g);
   if (wall_rule) add_wall_range_options(sub, o.wall, g, 2.0);
-  sub->add_option("--cell-rotation-deg", o.cell_rotation_deg,
-                  "turn the cell's mesh about its axis of symmetry before the push [degrees]: the same cell with its "
-                  "vertices elsewhere against the walls (replicas of one ΔP_c measure the mesh's share of it)")
-      ->check(CLI::Range(-360.0, 360.0))->capture_default_str()->group(g);
   sub->add_option_function<std::string>(
          "--equilibrium-solver",
          [&o](const std::string& v) { o.solver = v == "lbfgs" ? EquilibriumSolver::Lbfgs : EquilibriumSolver::Fire; },

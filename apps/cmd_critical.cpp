@@ -38,15 +38,8 @@ Command register_critical(CLI::App& app) {
               throw InputError("--replicas: above 1 only with --method quasi-static (allowed: 1 with --method sph)");
             const auto t0 = std::chrono::steady_clock::now();
             const auto progress = [](const Evaluation& e, const CriticalResult& s) { print_evaluation(e, s); };
-            const double base_turn = opts->quasi_static.push.cell_rotation_deg;
-            const ReplicatedCritical rep = critical_pressure_replicas(
-                *scene, opts->critical,
-                [&](double turn) {
-                  CriticalCliOptions o = *opts;
-                  o.quasi_static.push.cell_rotation_deg = base_turn + turn;
-                  return evaluator_factory(o);
-                },
-                *replicas, progress);
+            const ReplicatedCritical rep =
+                critical_pressure_replicas(*scene, opts->critical, evaluator_factory(*opts), *replicas, progress);
             const CriticalResult& r = rep.runs.front();
             const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
             nlohmann::json j = to_json(r);  // the unturned mesh's bisection: its bracket and evaluations

@@ -48,7 +48,8 @@ std::unique_ptr<CellInFunnel> build_cell_in_funnel(const Scene& scene, const Cou
   // first part of every run.
   const Vec3 centre(funnel.chamber_centre_x_m(), o.cell_offset_y_m, 0.0);
   sys->x_m = relaxed_shape_m(sys->membrane);
-  for (auto& p : sys->x_m) p += centre;
+  const Eigen::AngleAxisd turn(scene.cell_turn_deg * M_PI / 180.0, Vec3::UnitZ());
+  for (auto& p : sys->x_m) p = turn * p + centre;
   double z_lo = 0, z_hi = 0, r_max = 0;
   for (const auto& q : sys->x_m) {
     z_lo = std::min(z_lo, q.z());

@@ -70,7 +70,6 @@ nlohmann::json to_json(const QuasiStaticOptions& o) {
           {"stall_window", o.stall_window},
           {"stall_over_d", o.stall_over_d},
           {"dp_step_pa", o.dp_step_pa},
-          {"cell_rotation_deg", o.cell_rotation_deg},
           {"seal_softness_over_d", o.seal_softness_over_d},
           {"wall_load_over_gs_per_r0", o.wall_load_over_gs_per_r0}};
 }

@@ -7,7 +7,7 @@ namespace pcrit {
 double replica_rotation_deg(int k, int count) { return 90.0 * k / count; }
 
 ReplicatedCritical critical_pressure_replicas(const Scene& scene, const CriticalOptions& options,
-                                              const std::function<EvaluatorFactory(double)>& factory_at, int count,
+                                              const EvaluatorFactory& factory, int count,
                                               const EvaluationCallback& on_evaluation) {
   ReplicatedCritical r;
   CriticalOptions o = options;
@@ -15,7 +15,9 @@ ReplicatedCritical critical_pressure_replicas(const Scene& scene, const Critical
   for (int k = 0; k < count; ++k) {
     const double turn = replica_rotation_deg(k, count);
     r.rotation_deg.push_back(turn);
-    r.runs.push_back(critical_pressure(scene, o, factory_at(turn), on_evaluation));
+    Scene turned = scene;
+    turned.cell_turn_deg += turn;
+    r.runs.push_back(critical_pressure(turned, o, factory, on_evaluation));
     const CriticalResult& c = r.runs.back();
     if (!c.converged) continue;
     ++r.converged;

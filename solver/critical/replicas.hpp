@@ -26,11 +26,12 @@ struct ReplicatedCritical {
 // y, so turns in [0°, 90°] are its distinct orientations: replica k is turned by k · 90°/count.
 double replica_rotation_deg(int k, int count);
 
-// Replica k runs the bisection with factory_at(rotation of k); replicas after the first start their
-// bracket from the first one's ΔP_c, expanding by 1.25.
+// Replica k runs the bisection on the scene with its cell turned by replica_rotation_deg(k, count)
+// more (Scene::cell_turn_deg); replicas after the first start their bracket from the first one's
+// ΔP_c, expanding by 1.25.
 ReplicatedCritical critical_pressure_replicas(const Scene& scene, const CriticalOptions& options,
-                                              const std::function<EvaluatorFactory(double rotation_deg)>& factory_at,
-                                              int count, const EvaluationCallback& on_evaluation = {});
+                                              const EvaluatorFactory& factory, int count,
+                                              const EvaluationCallback& on_evaluation = {});
 
 nlohmann::json to_json(const ReplicatedCritical& r);
 

@@ -52,8 +52,6 @@ struct QuasiStaticOptions {
   int stall_window = 50000;             // blocked also when the centroid moves less than
   double stall_over_d = 0.01;           //   stall_over_d · d over stall_window FIRE steps
   double dp_step_pa = 0.5;              // loading increment (quasi_static_evaluator.hpp)
-  double cell_rotation_deg = 0.0;       // the cell's mesh turned about its axis of symmetry (z): the
-                                        //   same shape with its vertices elsewhere against the walls
 };
 
 enum class QuasiStaticOutcome { Blocked, Passed, Undecided };

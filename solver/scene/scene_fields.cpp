@@ -69,6 +69,10 @@ std::vector<NumericField> make_numeric_fields() {
       [](Scene& s) -> double& { return s.d_over_r0; });
   add("dp-pa", "pressure drop over one periodic unit ΔP = ρ g L [Pa] (> 0: the springs are sized from it)", 1.0, 0.01, 1e4,
       [](Scene& s) -> double& { return s.dp_pa; });
+  add("cell-turn-deg",
+      "the cell's mesh turned about its axis of symmetry before the run [degrees]: the same cell with its vertices "
+      "elsewhere against the walls (the mesh's distinct orientations lie in [0, 90])",
+      1.0, -360.0, 360.0, [](Scene& s) -> double& { return s.cell_turn_deg; });
   return f;
 }
 

@@ -51,6 +51,26 @@ TEST_P(SetupAtResolution, PhasesMassAndRepulsion) {
 
 INSTANTIATE_TEST_SUITE_P(Resolutions, SetupAtResolution, ::testing::Values(0.3, 0.15));
 
+TEST(CellInFunnelSetup, ACellTurnTurnsTheMeshAboutItsAxisAndNothingElse) {
+  // Scene::cell_turn_deg turns each vertex about the cell's axis (z through its centre): the same
+  // cell, its vertices elsewhere. Distances to the centre and heights are kept; angles move by the turn.
+  Scene s;
+  s.d_over_r0 = 0.3;
+  const auto flat = build_cell_in_funnel(s, CouplingOptions{});
+  s.cell_turn_deg = 30.0;
+  const auto turned = build_cell_in_funnel(s, CouplingOptions{});
+  ASSERT_EQ(flat->x_m.size(), turned->x_m.size());
+  const Vec3 c = flat->centre_m();
+  EXPECT_NEAR((turned->centre_m() - c).norm(), 0.0, 1e-12);
+  const double turn = 30.0 * M_PI / 180.0;
+  for (std::size_t i = 0; i < flat->x_m.size(); ++i) {
+    const Vec3 a = flat->x_m[i] - c, b = turned->x_m[i] - c;
+    EXPECT_NEAR(b.x(), std::cos(turn) * a.x() - std::sin(turn) * a.y(), 1e-12);
+    EXPECT_NEAR(b.y(), std::sin(turn) * a.x() + std::cos(turn) * a.y(), 1e-12);
+    EXPECT_EQ(b.z(), a.z());
+  }
+}
+
 TEST(CellInFunnelSetup, RepulsionRangeIsTheSameInThinAndThickChannels) {
   // r_c narrows the channel by ≈ 2 r_c: it must not depend on T (or w), or ΔP_c's trend with
   // T would be the range's. min(d, 0.1 µm) at every T (and every d up to 2 µm); d itself where d

@@ -9,8 +9,8 @@
 namespace pcrit {
 namespace {
 
-// ΔP_c = 10 Pa + (turn / 90°) · 4 Pa.
-EvaluatorFactory turned_standin(double turn_deg, std::vector<double>& turns_seen) {
+// ΔP_c = 10 Pa + (the scene's cell turn / 90°) · 4 Pa; every turn it is made at is recorded.
+EvaluatorFactory turned_standin(std::vector<double>& turns_seen) {
   class Eval : public OutcomeEvaluator {
    public:
     explicit Eval(double c) : c_(c) {}
@@ -24,11 +24,12 @@ EvaluatorFactory turned_standin(double turn_deg, std::vector<double>& turns_seen
    private:
     double c_;
   };
-  turns_seen.push_back(turn_deg);
   EvaluatorFactory f;
-  const double c = 10.0 + turn_deg / 90.0 * 4.0;
-  f.make = [c](const Scene&) { return std::make_unique<Eval>(c); };
-  f.run_options = {{"model", "standin"}, {"turn_deg", turn_deg}};
+  f.make = [&turns_seen](const Scene& s) {
+    turns_seen.push_back(s.cell_turn_deg);
+    return std::make_unique<Eval>(10.0 + s.cell_turn_deg / 90.0 * 4.0);
+  };
+  f.run_options = {{"model", "standin"}};
   return f;
 }
 
@@ -36,8 +37,7 @@ TEST(Replicas, MeanSpreadAndErrorAreThoseOfTheTurnedThresholds) {
   CriticalOptions o;
   o.bisection.rel_tol = 1e-6;
   std::vector<double> turns;
-  const ReplicatedCritical r = critical_pressure_replicas(
-      Scene{}, o, [&](double turn) { return turned_standin(turn, turns); }, 4);
+  const ReplicatedCritical r = critical_pressure_replicas(Scene{}, o, turned_standin(turns), 4);
   ASSERT_EQ(turns, (std::vector<double>{0.0, 22.5, 45.0, 67.5}));
   ASSERT_EQ(r.converged, 4);
   const double c[4] = {10.0, 11.0, 12.0, 13.0};
@@ -54,8 +54,7 @@ TEST(Replicas, MeanSpreadAndErrorAreThoseOfTheTurnedThresholds) {
 TEST(Replicas, OneReplicaHasNoSpread) {
   CriticalOptions o;
   std::vector<double> turns;
-  const ReplicatedCritical r = critical_pressure_replicas(
-      Scene{}, o, [&](double turn) { return turned_standin(turn, turns); }, 1);
+  const ReplicatedCritical r = critical_pressure_replicas(Scene{}, o, turned_standin(turns), 1);
   EXPECT_EQ(r.converged, 1);
   EXPECT_NEAR(r.mean_pa, 10.0, 0.02 * 10.0);
   EXPECT_EQ(r.sd_pa, 0.0);
