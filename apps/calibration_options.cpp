@@ -1,5 +1,7 @@
 #include "apps/calibration_options.hpp"
 
+#include <cstdio>
+
 namespace pcrit::cli {
 
 void add_model_options(CLI::App* sub, std::shared_ptr<calib::ModelChoice> choice, const std::vector<std::string>& models,
@@ -7,16 +9,33 @@ void add_model_options(CLI::App* sub, std::shared_ptr<calib::ModelChoice> choice
   choice->name = models.front();
   sub->add_option("--model", choice->name, "critical-pressure model")->check(CLI::IsMember(models))->capture_default_str();
   sub->add_option("--table", choice->table_paths,
-                  "surrogate table: CSV t_over_r0,w_over_r0,kappa_hat,f with provenance comments "
-                  "(e.g. data/surrogate/standin_synthetic.csv, SYNTHETIC); several (repeat --table) are one model "
-                  "that answers each (T, w) from the finest table holding it, never a blend (docs/model.md)")
+                  "surrogate table: CSV t_over_r0,w_over_r0,kappa_hat,f with provenance comments; several (repeat "
+                  "--table) are one model that answers each (T, w) from the finest table holding it, never a blend "
+                  "(docs/model.md); default: the built-in data/surrogate/static_d015.csv, the static threshold at its "
+                  "converged settings")
       ->check(CLI::ExistingFile);
   if (with_tension) add_young_laplace_options(sub, choice);
 }
 
-nlohmann::json tables_json(const calib::ModelChoice& choice) {
-  if (choice.table_paths.size() == 1) return choice.table_paths[0];
-  return choice.table_paths;
+void describe_tables(const calib::ModelChoice& choice, nlohmann::json& j) {
+  if (choice.name != "surrogate") return;
+  nlohmann::json names = nlohmann::json::array(), provenance = nlohmann::json::array();
+  for (const auto& m : calib::surrogate_tables(choice)) {
+    names.push_back(m.label);
+    nlohmann::json p = nlohmann::json::object();
+    for (const char* key : {"source", "resolution", "code_version"}) p[key] = m.table.provenance.at(key);
+    p["table"] = m.label;
+    provenance.push_back(p);
+  }
+  j["table"] = names.size() == 1 ? names[0] : names;
+  j["table_provenance"] = provenance.size() == 1 ? provenance[0] : provenance;
+}
+
+void print_tables(const calib::ModelChoice& choice) {
+  if (choice.name != "surrogate") return;
+  for (const auto& m : calib::surrogate_tables(choice))
+    std::printf("table: %s — %s; %s; code %s\n", m.label.c_str(), m.table.provenance.at("source").c_str(),
+                m.table.provenance.at("resolution").c_str(), m.table.provenance.at("code_version").c_str());
 }
 
 void add_young_laplace_options(CLI::App* sub, std::shared_ptr<calib::ModelChoice> choice) {

@@ -31,10 +31,12 @@ Command register_predict(CLI::App& app) {
             const auto t0 = std::chrono::steady_clock::now();
             validate_scene(*scene);
             if (*check_table) {
-              if (choice->table_paths.size() != 1)
-                throw InputError("--check-table: needs exactly one --table (it checks one table's interpolation; got " +
-                                 std::to_string(choice->table_paths.size()) + ")");
-              const auto table = calib::load_surrogate_table(choice->table_paths[0]);
+              if (choice->table_paths.size() > 1)
+                throw InputError("--check-table: needs one --table or none (the default; it checks one table's "
+                                 "interpolation; got " + std::to_string(choice->table_paths.size()) + ")");
+              const auto tables = calib::surrogate_tables(*choice);
+              const calib::SurrogateTable& table = tables.front().table;
+              print_tables(*choice);
               nlohmann::json axes = nlohmann::json::array();
               for (const auto& e : calib::holdout_errors(table, scene->membrane.shape.r0_m)) {
                 std::printf("%-10s held out %4d nodes: max |rel. error| %.3e (at t %.4g, w %.4g, kappa_hat %.4g), rms %.3e\n",
@@ -46,7 +48,9 @@ Command register_predict(CLI::App& app) {
                 axes.push_back({{"axis", e.axis}, {"n_held_out", e.n_held_out}, {"max_rel_error", e.max_rel},
                                 {"rms_rel_error", e.rms_rel}, {"n_censored_skipped", e.n_censored_skipped}});
               }
-              write_json(*json_path, {{"table", choice->table_paths[0]}, {"holdout", axes}});
+              nlohmann::json j = {{"holdout", axes}};
+              describe_tables(*choice, j);
+              write_json(*json_path, j);
               return 0;
             }
             auto model = calib::make_model(*choice, *scene);
@@ -70,8 +74,9 @@ Command register_predict(CLI::App& app) {
                                 {"outside_table_distance", r.outside_distance},
                                 {"warning", r.note}};
             if (choice->name == "young-laplace") j["tension_n_per_m"] = choice->tension_n_per_m;
+            print_tables(*choice);
+            describe_tables(*choice, j);
             if (choice->name == "surrogate") {
-              j["table"] = tables_json(*choice);
               // With several tables: the one that answered (a seam between resolutions is a step).
               const std::string used = model->source_at(p.t_m, p.w_m);
               if (!used.empty()) j["table_used"] = used;

@@ -19,7 +19,7 @@ read -r W_LO W_HI <<< "${W_RANGE:-1.7 3.2}"
 N=25
 {
   echo "# SYNTHETIC example data (not measurements): surrogate $TABLE,"
-  echo "# kappa = 2e-19 J, groups name:G_s [N/m] $CELL_GROUPS (healthy, ring and trophozoite moduli as quoted from Suresh et al. 2005),"
+  echo "# kappa = 2e-19 J, groups name:G_s [N/m] $CELL_GROUPS (moduli as quoted from Suresh et al. 2005),"
   echo "# T uniform in [$T_LO, $T_HI] um, w uniform in [$W_LO, $W_HI] um, sigma = 5 % of the true dp_c, Gaussian noise, awk srand(2026)."
   echo "# made by: bench/make_synthetic_measurements.sh"
   echo "t_um,w_um,dp_c_pa,sigma_pa,group,source"

@@ -8,7 +8,7 @@
 # answered clamped, with a warning.
 # Usage: [OUT=docs/data/sph_set_example] [MODEL_CV=0.17] bench/sph_set_example.sh [build/pcrit]
 # MODEL_CV: the band of single-run outcomes around ΔP_c at d = 0.3 R0 (± 15–16 %, docs/model.md) and the
-# surrogate's error between the nodes (7.9 % rms at 8 off-node points, docs/results.md), in quadrature.
+# surrogate's error between the nodes (9.0 % rms at 8 off-node points, docs/results.md), in quadrature.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 PCRIT=${1:-build/pcrit}

@@ -43,11 +43,11 @@ CsvFile read_csv(const std::string& path, const std::vector<std::string>& expect
   return read_csv(path, std::vector<std::vector<std::string>>{expected_header});
 }
 
-CsvFile read_csv(const std::string& path, const std::vector<std::vector<std::string>>& accepted_headers) {
+namespace {
+CsvFile parse_csv(const std::string& path, std::istream& in,
+                  const std::vector<std::vector<std::string>>& accepted_headers) {
   CsvFile f;
   f.path = path;
-  std::ifstream in(path);
-  if (!in) throw InputError("cannot read '" + path + "' (file missing or unreadable)");
   std::string expected;
   for (const auto& h : accepted_headers) expected += (expected.empty() ? "'" : "' or '") + join(h);
   expected += "'";
@@ -77,6 +77,19 @@ CsvFile read_csv(const std::string& path, const std::vector<std::vector<std::str
   if (f.header.empty()) csv_fail(f, line, "", "no header line (expected " + expected + ")");
   if (f.rows.empty()) csv_fail(f, line, "", "no data rows after the header");
   return f;
+}
+}  // namespace
+
+CsvFile read_csv(const std::string& path, const std::vector<std::vector<std::string>>& accepted_headers) {
+  std::ifstream in(path);
+  if (!in) throw InputError("cannot read '" + path + "' (file missing or unreadable)");
+  return parse_csv(path, in, accepted_headers);
+}
+
+CsvFile read_csv_text(const std::string& name, const std::string& text,
+                      const std::vector<std::vector<std::string>>& accepted_headers) {
+  std::istringstream in(text);
+  return parse_csv(name, in, accepted_headers);
 }
 
 double csv_number(const CsvFile& file, const CsvRow& row, std::size_t column) {

@@ -28,6 +28,11 @@ CsvFile read_csv(const std::string& path, const std::vector<std::string>& expect
 // optional last column); rows must have as many fields as the header found.
 CsvFile read_csv(const std::string& path, const std::vector<std::vector<std::string>>& accepted_headers);
 
+// The same for CSV text held in memory (a table compiled into the binary); `name` stands for the
+// path in messages.
+CsvFile read_csv_text(const std::string& name, const std::string& text,
+                      const std::vector<std::vector<std::string>>& accepted_headers);
+
 // Parses field `column` of `row` as a finite double; throws InputError naming
 // file, line and column if it is not one.
 double csv_number(const CsvFile& file, const CsvRow& row, std::size_t column);

@@ -1,5 +1,6 @@
 #include "calibration/model_factory.hpp"
 
+#include "calibration/default_table.hpp"
 #include "calibration/sph_model.hpp"
 #include "calibration/surrogate_model.hpp"
 #include "calibration/surrogate_set.hpp"
@@ -8,16 +9,18 @@
 
 namespace pcrit::calib {
 
+std::vector<SurrogateSet::Member> surrogate_tables(const ModelChoice& c) {
+  if (c.table_paths.empty()) return {{std::string(kDefaultTableName) + " (built in)", default_surrogate_table()}};
+  std::vector<SurrogateSet::Member> members;
+  for (const auto& path : c.table_paths) members.push_back({path, load_surrogate_table(path)});
+  return members;
+}
+
 std::unique_ptr<CriticalPressureModel> make_model(const ModelChoice& c, const Scene& scene) {
   const double r0_m = scene.membrane.shape.r0_m;
   if (c.name == "surrogate") {
-    if (c.table_paths.empty())
-      throw InputError("--table: required with --model surrogate (a CSV t_over_r0,w_over_r0,kappa_hat,f, e.g. "
-                       "data/surrogate/standin_synthetic.csv)");
-    if (c.table_paths.size() == 1)
-      return std::make_unique<SurrogateModel>(load_surrogate_table(c.table_paths[0]), r0_m);
-    std::vector<SurrogateSet::Member> members;
-    for (const auto& path : c.table_paths) members.push_back({path, load_surrogate_table(path)});
+    std::vector<SurrogateSet::Member> members = surrogate_tables(c);
+    if (members.size() == 1) return std::make_unique<SurrogateModel>(std::move(members.front().table), r0_m);
     return std::make_unique<SurrogateSet>(std::move(members), r0_m);
   }
   if (c.name == "young-laplace") {

@@ -1,7 +1,6 @@
 #include "calibration/surrogate_model.hpp"
 
 #include <gsl/gsl_interp.h>
-#include <gsl/gsl_spline2d.h>
 
 #include <algorithm>
 #include <cmath>
@@ -11,29 +10,42 @@
 
 namespace pcrit::calib {
 
-// One gsl_spline2d of ln F per κ̂ slice. Evaluated with NULL accelerators (GSL then bisects),
-// so a const model is safe to share between threads.
+namespace {
+// Steffen's monotone cubic on an axis of ≥ 3 nodes, linear on 2 (GSL's minimum for Steffen is 3).
+const gsl_interp_type* monotone_type(std::size_t n) {
+  return n >= gsl_interp_type_min_size(gsl_interp_steffen) ? gsl_interp_steffen : gsl_interp_linear;
+}
+
+// ys(x) through (xs, ys) by monotone_type: one allocation, freed on return.
+double monotone_at(const std::vector<double>& xs, const double* ys, double x) {
+  gsl_interp* interp = gsl_interp_alloc(monotone_type(xs.size()), xs.size());
+  gsl_interp_init(interp, xs.data(), ys, xs.size());
+  const double v = gsl_interp_eval(interp, xs.data(), ys, x, nullptr);
+  gsl_interp_free(interp);
+  return v;
+}
+}  // namespace
+
+// ln F at every node and, for each (κ̂ slice, T node), its interpolant along w, built once.
+// Evaluated with NULL accelerators (GSL then bisects), so a const model is safe to share between threads.
 struct SurrogateModel::Slices {
-  std::vector<gsl_spline2d*> splines;
+  std::vector<double> ln_f;              // the table's index
+  std::vector<gsl_interp*> along_w;      // [k * n_t + i]
   ~Slices() {
-    for (auto* s : splines) gsl_spline2d_free(s);
+    for (auto* s : along_w) gsl_interp_free(s);
   }
 };
 
 SurrogateModel::SurrogateModel(SurrogateTable table, double r0_m)
     : table_(std::move(table)), r0_m_(r0_m), slices_(std::make_unique<Slices>()) {
   const std::size_t nt = table_.t_hat.size(), nw = table_.w_hat.size();
-  const gsl_interp2d_type* type =
-      (nt >= gsl_interp2d_type_min_size(gsl_interp2d_bicubic) && nw >= gsl_interp2d_type_min_size(gsl_interp2d_bicubic))
-          ? gsl_interp2d_bicubic
-          : gsl_interp2d_bilinear;
-  std::vector<double> z(nt * nw);
+  for (double f : table_.f) slices_->ln_f.push_back(std::log(f));
   for (std::size_t k = 0; k < table_.kappa_hat.size(); ++k) {
-    gsl_spline2d* s = gsl_spline2d_alloc(type, nt, nw);
-    for (std::size_t i = 0; i < nt; ++i)
-      for (std::size_t j = 0; j < nw; ++j) gsl_spline2d_set(s, z.data(), i, j, std::log(table_.at(i, j, k)));
-    gsl_spline2d_init(s, table_.t_hat.data(), table_.w_hat.data(), z.data(), nt, nw);
-    slices_->splines.push_back(s);
+    for (std::size_t i = 0; i < nt; ++i) {
+      gsl_interp* s = gsl_interp_alloc(monotone_type(nw), nw);
+      gsl_interp_init(s, table_.w_hat.data(), &slices_->ln_f[table_.index(i, 0, k)], nw);
+      slices_->along_w.push_back(s);
+    }
     ln_kappa_.push_back(std::log(table_.kappa_hat[k]));
   }
 }
@@ -94,15 +106,17 @@ std::optional<KappaHatRange> SurrogateModel::kappa_hat_range() const {
 }
 
 double SurrogateModel::f(double t_hat, double w_hat, double kappa_hat) const {
-  const std::size_t nk = ln_kappa_.size();
-  std::vector<double> ln_f(nk);
-  for (std::size_t k = 0; k < nk; ++k) ln_f[k] = gsl_spline2d_eval(slices_->splines[k], t_hat, w_hat, nullptr, nullptr);
-  const gsl_interp_type* type = nk >= gsl_interp_type_min_size(gsl_interp_steffen) ? gsl_interp_steffen : gsl_interp_linear;
-  gsl_interp* interp = gsl_interp_alloc(type, nk);
-  gsl_interp_init(interp, ln_kappa_.data(), ln_f.data(), nk);
-  const double v = gsl_interp_eval(interp, ln_kappa_.data(), ln_f.data(), std::log(kappa_hat), nullptr);
-  gsl_interp_free(interp);
-  return std::exp(v);
+  // ln F monotone-cubic along w at every (κ̂, T) node, then along T, then along ln κ̂: each pass
+  // keeps monotone data monotone and puts no value outside its two neighbouring nodes' range.
+  const std::size_t nt = table_.t_hat.size(), nk = ln_kappa_.size();
+  std::vector<double> along_t(nt), along_k(nk);
+  for (std::size_t k = 0; k < nk; ++k) {
+    for (std::size_t i = 0; i < nt; ++i)
+      along_t[i] = gsl_interp_eval(slices_->along_w[k * nt + i], table_.w_hat.data(),
+                                   &slices_->ln_f[table_.index(i, 0, k)], w_hat, nullptr);
+    along_k[k] = monotone_at(table_.t_hat, along_t.data(), t_hat);
+  }
+  return std::exp(monotone_at(ln_kappa_, along_k.data(), std::log(kappa_hat)));
 }
 
 Prediction SurrogateModel::predict(const DesignPoint& p) const {

@@ -1,9 +1,9 @@
 #pragma once
 // Database surrogate: ΔP_c = (G_s/R0) F(T/R0, w/R0, κ̂), κ̂ = κ/(G_s R0²) (the scaling law), with F
-// interpolated in a SurrogateTable by GSL: ln F bicubic in (T/R0, w/R0) on each κ̂ slice
-// (gsl_spline2d; bilinear when an axis has < 4 nodes), then Steffen's monotone cubic in ln κ̂
-// across slices (linear for 2 slices). ln F because F rises steeply as w shrinks: its
-// logarithm is far smoother and stays positive. Outside the table the coordinates are clamped
+// interpolated in a SurrogateTable by GSL: ln F by Steffen's monotone cubic along w, then along T,
+// then along ln κ̂ (linear on an axis of 2 nodes). Monotone because ΔP_c falls with w and T over
+// the box, and a bicubic's overshoot between such nodes is a bump no cell has. ln F because F
+// rises steeply as w shrinks: its logarithm is far smoother and stays positive. Outside the table the coordinates are clamped
 // to the nearest table point and the Prediction says so, with the distance (never a silent
 // extrapolation). Censored nodes (surrogate_table.hpp) enter the interpolation at their lower
 // bound, and a query whose table cell has a censored corner is a censored Prediction: its value

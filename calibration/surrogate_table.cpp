@@ -43,10 +43,8 @@ const std::vector<std::string> kCensoredHeader = {"t_over_r0", "w_over_r0", "kap
 std::size_t index_of(const std::vector<double>& axis, double v) {
   return static_cast<std::size_t>(std::lower_bound(axis.begin(), axis.end(), v) - axis.begin());
 }
-}  // namespace
 
-SurrogateTable load_surrogate_table(const std::string& path) {
-  const CsvFile f = read_csv(path, std::vector<std::vector<std::string>>{kHeader, kCensoredHeader});
+SurrogateTable table_from_csv(const CsvFile& f) {
   const bool has_censored = f.header.size() == kCensoredHeader.size();
   SurrogateTable t;
   for (const auto& c : f.comments) {
@@ -111,6 +109,15 @@ SurrogateTable load_surrogate_table(const std::string& path) {
           csv_fail(f, last, "", buf);
         }
   return t;
+}
+}  // namespace
+
+SurrogateTable load_surrogate_table(const std::string& path) {
+  return table_from_csv(read_csv(path, std::vector<std::vector<std::string>>{kHeader, kCensoredHeader}));
+}
+
+SurrogateTable parse_surrogate_table(const std::string& name, const std::string& text) {
+  return table_from_csv(read_csv_text(name, text, std::vector<std::vector<std::string>>{kHeader, kCensoredHeader}));
 }
 
 void write_surrogate_table(const std::string& path, const SurrogateTable& table) {

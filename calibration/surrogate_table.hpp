@@ -46,6 +46,8 @@ std::map<std::string, std::string> sweep_table_provenance(bool coupled_sph, doub
                                                           const std::string& command);
 
 SurrogateTable load_surrogate_table(const std::string& path);
+// The same from the file's text held in memory; `name` stands for the path in messages.
+SurrogateTable parse_surrogate_table(const std::string& name, const std::string& text);
 void write_surrogate_table(const std::string& path, const SurrogateTable& table);
 
 }  // namespace pcrit::calib

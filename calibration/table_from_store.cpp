@@ -1,26 +1,90 @@
 #include "calibration/table_from_store.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <map>
+#include <set>
 
 #include <nlohmann/json.hpp>
 
 #include "solver/common/errors.hpp"
+#include "solver/common/format.hpp"
 
 namespace pcrit::calib {
 
 namespace {
 using nlohmann::json;
 
-// The scene keys a table spans; everything else must be the same for every point.
-constexpr const char* kAxes[] = {"t-um", "w-um", "gs-n-per-m", "kappa-j"};
+// The scene keys a table spans, and the cell's mesh turn, over which a node averages; everything
+// else must be the same for every point.
+constexpr const char* kAxes[] = {"t-um", "w-um", "gs-n-per-m", "kappa-j", "cell-turn-deg"};
+
+// Absent from stores written before the turn was a scene key: those cells were not turned.
+double turn_of(const json& scene) { return scene.value("cell-turn-deg", 0.0); }
 
 std::string label(const json& scene) {
-  char buf[160];
+  char buf[200];
   std::snprintf(buf, sizeof buf, "T %g µm, w %g µm, G_s %g N/m, κ %g J", scene["t-um"].get<double>(),
                 scene["w-um"].get<double>(), scene["gs-n-per-m"].get<double>(), scene["kappa-j"].get<double>());
-  return buf;
+  std::string s = buf;
+  if (turn_of(scene) != 0.0) {
+    std::snprintf(buf, sizeof buf, ", mesh turn %g°", turn_of(scene));
+    s += buf;
+  }
+  return s;
+}
+
+// The node a point belongs to: its coordinates without the mesh turn, printed exactly.
+std::string node_key(const json& s) {
+  char key[160];
+  std::snprintf(key, sizeof key, "%.12g %.12g %.12g %.12g", s["t-um"].get<double>(), s["w-um"].get<double>(),
+                s["gs-n-per-m"].get<double>(), s["kappa-j"].get<double>());
+  return key;
+}
+
+// Every node must hold the same mesh turns, else their means would be of different meshes.
+// Provenance line `mesh_turns` when there is more than one: the turns and the standard error of
+// a node's mean (F of its converged turns), largest and median.
+void check_mesh_turns(const std::vector<CriticalPressureSample>& samples, const std::vector<json>& scenes, double r0_m,
+                      std::map<std::string, std::string>& provenance) {
+  std::map<std::string, std::vector<double>> turns, f;
+  std::map<std::string, std::string> labels;
+  for (std::size_t m = 0; m < samples.size(); ++m) {
+    const std::string k = node_key(scenes[m]);
+    turns[k].push_back(turn_of(scenes[m]));
+    if (!samples[m].censored) f[k].push_back(samples[m].dp_c_pa * r0_m / samples[m].gs_n_per_m);
+    json s = scenes[m];
+    s.erase("cell-turn-deg");
+    labels[k] = label(s);
+  }
+  for (auto& [k, t] : turns) std::sort(t.begin(), t.end());
+  const std::vector<double>& first = turns.begin()->second;
+  for (const auto& [k, t] : turns)
+    if (t != first) {
+      std::string a, b;
+      for (double x : first) a += (a.empty() ? "" : ", ") + short_number(x);
+      for (double x : t) b += (b.empty() ? "" : ", ") + short_number(x);
+      throw InputError("--db: the nodes do not hold the same mesh turns: " + labels[k] + " has " + b + "°, " +
+                       labels.begin()->second + " has " + a + "°; a node's mean must be over the same turns");
+    }
+  if (first.size() < 2) return;
+  std::vector<double> se;
+  for (const auto& [k, v] : f) {
+    if (v.size() < 2) continue;
+    double mean = 0, ss = 0;
+    for (double x : v) mean += x / v.size();
+    for (double x : v) ss += (x - mean) * (x - mean);
+    se.push_back(std::sqrt(ss / (v.size() - 1) / v.size()) / mean);
+  }
+  std::string list;
+  for (double x : first) list += (list.empty() ? "" : ", ") + short_number(x);
+  std::sort(se.begin(), se.end());
+  char buf[200];
+  std::snprintf(buf, sizeof buf, "each node the mean over %zu turns of the cell's mesh (%s°); standard error of a "
+                "node's mean %.2g %% at most, %.2g %% median", first.size(), list.c_str(),
+                se.empty() ? 0.0 : 100 * se.back(), se.empty() ? 0.0 : 100 * se[se.size() / 2]);
+  provenance["mesh_turns"] = buf;
 }
 
 // What a point's ΔP_c depends on besides its coordinates. The first pressure and the bracket's
@@ -117,10 +181,9 @@ TableFromStore table_from_store(const std::vector<StoredCriticalRow>& rows, cons
                        "; a table holds one model, resolution and code version");
     }
     const json& s = evaluation["scene"];
-    char key[160];
-    std::snprintf(key, sizeof key, "%.12g %.12g %.12g %.12g", s["t-um"].get<double>(), s["w-um"].get<double>(),
-                  s["gs-n-per-m"].get<double>(), s["kappa-j"].get<double>());
-    Point& pt = points[key];
+    char turn[40];
+    std::snprintf(turn, sizeof turn, " %.12g", turn_of(s));
+    Point& pt = points[node_key(s) + turn];
     pt.scene = s;
     if (r.result.converged) {
       pt.converged.push_back(&r);
@@ -141,6 +204,7 @@ TableFromStore table_from_store(const std::vector<StoredCriticalRow>& rows, cons
   std::map<int, std::vector<std::string>> by_retries;  // undecided retries of the rows used → their points
   std::map<double, std::vector<std::string>> by_safety;  // their membrane sub-step safety → their points
   std::vector<CriticalPressureSample> samples;
+  std::vector<json> sample_scenes;  // samples[m]'s scene
   std::string missing;
   int n_missing = 0;
   for (const auto& [key, pt] : points) {
@@ -159,6 +223,7 @@ TableFromStore table_from_store(const std::vector<StoredCriticalRow>& rows, cons
         by_retries[pt.failure_retries].push_back(label(pt.scene));
         by_safety[pt.failure_safety].push_back(label(pt.scene));
         samples.push_back(sample(pt.scene, blocked_pa, true));
+        sample_scenes.push_back(pt.scene);
         ++out.censored;
         continue;
       }
@@ -182,6 +247,7 @@ TableFromStore table_from_store(const std::vector<StoredCriticalRow>& rows, cons
     by_retries[pt.used_retries].push_back(label(pt.scene));
     by_safety[pt.used_safety].push_back(label(pt.scene));
     samples.push_back(sample(pt.scene, use.result.dp_c_pa, false));
+    sample_scenes.push_back(pt.scene);
   }
   if (n_missing > 0)
     throw NumericalError("table_point_failed", n_missing,
@@ -190,7 +256,9 @@ TableFromStore table_from_store(const std::vector<StoredCriticalRow>& rows, cons
                                                      "if undecided, more --undecided-retries; or, where a study showed a guard's trip is "
                                                      "the physical outcome, --censor GUARD):" +
                              missing);
-  out.points = static_cast<int>(samples.size());
+  std::set<std::string> nodes;
+  for (const auto& s : sample_scenes) nodes.insert(node_key(s));
+  out.points = static_cast<int>(nodes.size());
   const double table_safety = most_common(by_safety);
   for (const auto& [safety, labels] : by_safety) {
     if (safety == table_safety) continue;
@@ -219,6 +287,7 @@ TableFromStore table_from_store(const std::vector<StoredCriticalRow>& rows, cons
   std::string notes;
   for (const auto& n : out.notes) notes += (notes.empty() ? "" : "; ") + n;
   if (!notes.empty()) provenance["notes"] = notes;
+  check_mesh_turns(samples, sample_scenes, r0_m, provenance);
   out.table = make_surrogate_table(samples, r0_m, provenance);
   return out;
 }

@@ -6,7 +6,9 @@
 // are refused. A point that was rerun after a failure (e.g. from another first pressure, or
 // with more undecided retries) is taken from its converged result, and the table says so.
 // The undecided retries are not part of the configuration (table_from_store.cpp says why);
-// points that used another number than most are named in the notes.
+// points that used another number than most are named in the notes. Points that differ only in
+// the cell's mesh turn (Scene::cell_turn_deg) are one node, the mean of its turns; every node must
+// hold the same turns, and the provenance line `mesh_turns` names them with the standard error.
 #include <string>
 #include <vector>
 
@@ -19,7 +21,7 @@ struct TableFromStore {
   SurrogateTable table;
   std::vector<std::string> notes;  // retried points, points with more than one converged result, censored points
   int points = 0;                  // distinct (T, w, G_s, κ) points used
-  int censored = 0;                // of which censored nodes (see below)
+  int censored = 0;                // censored results among them, one per mesh turn (see below)
 };
 
 // InputError (exit 2) for mixed configurations, rows whose key was never described, or a grid

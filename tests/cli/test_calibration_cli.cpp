@@ -122,7 +122,7 @@ TEST(CalibrationCli, SeveralTablesAreOneModelThatNamesTheTableThatAnswered) {
   EXPECT_EQ(j["table_used"].get<std::string>().find(tmp(at_optimum)), 0u) << j["table_used"];
   r = run("predict --check-table" + tables);
   EXPECT_EQ(r.rc, 2) << r.out;
-  EXPECT_NE(r.out.find("--check-table: needs exactly one --table"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("--check-table: needs one --table or none"), std::string::npos) << r.out;
 }
 
 TEST(CalibrationCli, TableCensorsOnlyTheMembranesOwnGuards) {
@@ -143,11 +143,45 @@ TEST(CalibrationCli, SphPredictValidatesTheSceneFirst) {
   EXPECT_NE(r.out.find("--t-um"), std::string::npos) << r.out;
 }
 
+TEST(CalibrationCli, WithoutTableTheBuiltInDefaultAnswersAndIsNamedWithItsProvenance) {
+  // The compiled-in table is the file data/surrogate/static_d015.csv: the same ΔP_c, to the digit.
+  const std::string point = " --t-um 3 --w-um 2.4 --gs-n-per-m 5e-6 --kappa-j 2e-19 --json ";
+  const CliRun built_in = run("predict" + point + tmp("default.json"));
+  ASSERT_EQ(built_in.rc, 0) << built_in.out;
+  const CliRun file = run("predict --table " + src("data/surrogate/static_d015.csv") + point + tmp("file.json"));
+  ASSERT_EQ(file.rc, 0) << file.out;
+  const auto d = read_json(tmp("default.json")), f = read_json(tmp("file.json"));
+  EXPECT_EQ(d["dp_c_pa"].get<double>(), f["dp_c_pa"].get<double>());
+  EXPECT_EQ(d["table"], "data/surrogate/static_d015.csv (built in)");
+  EXPECT_NE(built_in.out.find("table: data/surrogate/static_d015.csv (built in)"), std::string::npos) << built_in.out;
+  for (const char* key : {"source", "resolution", "code_version"})
+    EXPECT_EQ(d["table_provenance"][key], f["table_provenance"][key]) << key;
+  EXPECT_NE(d["table_provenance"]["resolution"].get<std::string>().find("d/R0 = 0.150"), std::string::npos);
+  // fit, design and isostiffness name it too.
+  const std::string data = src("data/measured/synthetic_example.csv");
+  for (const std::string& cmd :
+       {"fit --data " + data + " --method ceres", std::string("design --healthy-gs 5.3e-6 --stiff-gs 16e-6"),
+        std::string("isostiffness --t-um 3 --gs-list 5e-6 10e-6 --n-w 4")}) {
+    const CliRun r = run(cmd + " --json " + tmp("named.json"));
+    ASSERT_EQ(r.rc, 0) << cmd << "\n" << r.out;
+    EXPECT_EQ(read_json(tmp("named.json"))["table"], "data/surrogate/static_d015.csv (built in)") << cmd;
+    EXPECT_NE(r.out.find("table: data/surrogate/static_d015.csv (built in)"), std::string::npos) << r.out;
+  }
+  // An optimum on a fabrication bound is named, and so is the model's edge when the bound is it.
+  const CliRun edge = run("design --healthy-gs 5.3e-6 --stiff-gs 16e-6 --t-range 2.6 4.2 --w-range 1.5 3.4 --json " +
+                          tmp("edge.json"));
+  ASSERT_EQ(edge.rc, 0) << edge.out;
+  const auto bounds = read_json(tmp("edge.json"))["on_bounds"];
+  ASSERT_EQ(bounds.size(), 1u) << bounds;
+  EXPECT_EQ(bounds[0], "--t-range high bound, which is the model's edge");
+  const CliRun inside = run("design --healthy-gs 5.3e-6 --stiff-gs 16e-6 --t-range 2.6 4.0 --w-range 1.5 3.4 --json " +
+                            tmp("inside.json"));
+  ASSERT_EQ(inside.rc, 0) << inside.out;
+  EXPECT_EQ(read_json(tmp("inside.json"))["on_bounds"][0], "--t-range high bound");
+}
+
 TEST(CalibrationCli, BadInputExits2NamingTheProblem) {
-  CliRun r = run("predict --model surrogate");
-  EXPECT_EQ(r.rc, 2);
-  EXPECT_NE(r.out.find("--table"), std::string::npos) << r.out;
-  r = run("predict --model young-laplace");
+  CliRun r = run("predict --model young-laplace");
   EXPECT_EQ(r.rc, 2);
   EXPECT_NE(r.out.find("--tension-n-per-m"), std::string::npos) << r.out;
   r = run("predict --model magic" + table());
@@ -271,7 +305,9 @@ TEST(CalibrationCli, CheckTableReportsHoldoutErrors) {
     EXPECT_GT(a["n_held_out"].get<int>(), 0);
     EXPECT_LT(a["max_rel_error"].get<double>(), 0.02);
   }
-  EXPECT_EQ(run("predict --check-table").rc, 2);
+  const CliRun d = run("predict --check-table");  // the built-in default
+  EXPECT_EQ(d.rc, 0) << d.out;
+  EXPECT_NE(d.out.find("table: data/surrogate/static_d015.csv (built in)"), std::string::npos) << d.out;
 }
 
 // Each shipped SPH table is exactly what its database says: `pcrit table` on a copy of its

@@ -139,8 +139,45 @@ TEST(SurrogateModel, InterpolatesTheStandinBetweenNodes) {
     max_rel = std::max(max_rel, std::abs(m.f(th, wh, kh) / standin_f(th, wh, kh) - 1.0));
   }
   // Requirement: interpolation error well below the 5 % measurement noise the fits assume
-  // (measured: 0.67 % max over 2000 points, at the tight-pore corner).
+  // (measured: 0.79 % max over 2000 points).
   EXPECT_LT(max_rel, 1e-2) << "max relative interpolation error " << max_rel;
+}
+
+TEST(SurrogateModel, MonotoneStepsStayMonotoneWithoutOvershoot) {
+  // F falls by 10 × over one cell in w and by 3 × over one cell in T, flat elsewhere: a cubic spline
+  // through such nodes rings (values above the upstream plateau, below the downstream one). Scanned
+  // finely between and across the nodes, also off the T nodes, the surface must fall monotonically
+  // in w and in T and stay within the nodes' range.
+  SurrogateTable t;
+  t.t_hat = {0.6, 0.7, 0.8, 0.9, 1.0};
+  t.w_hat = {0.4, 0.5, 0.6, 0.7, 0.8, 0.9};
+  t.kappa_hat = {1e-3, 1e-2};
+  for (double k : t.kappa_hat)
+    for (double th : t.t_hat)
+      for (double wh : t.w_hat)
+        t.f.push_back((wh < 0.65 ? 10.0 : 1.0) * (th < 0.75 ? 3.0 : 1.0) * (k > 5e-3 ? 1.2 : 1.0));
+  const SurrogateModel m(t, kR0);
+  for (double kh : {1e-3, 3e-3, 1e-2}) {
+    const double top = 36.0 * (kh > 5e-3 ? 1.2 : 1.0) + 1e-9, bottom = 1.0 - 1e-9;
+    for (double th = 0.6; th <= 1.0; th += 0.0125) {
+      double last = 1e300;
+      for (double wh = 0.4; wh <= 0.9; wh += 0.0025) {
+        const double f = m.f(th, wh, kh);
+        EXPECT_LE(f, last * (1 + 1e-12)) << "rises along w at t " << th << ", w " << wh;
+        EXPECT_LE(f, top);
+        EXPECT_GE(f, bottom);
+        last = f;
+      }
+    }
+    for (double wh = 0.4; wh <= 0.9; wh += 0.0125) {
+      double last = 1e300;
+      for (double th = 0.6; th <= 1.0; th += 0.0025) {
+        const double f = m.f(th, wh, kh);
+        EXPECT_LE(f, last * (1 + 1e-12)) << "rises along T at t " << th << ", w " << wh;
+        last = f;
+      }
+    }
+  }
 }
 
 TEST(SurrogateModel, DoublingGsAndKappaDoublesDpc) {
@@ -165,7 +202,8 @@ TEST(SurrogateModel, WarnsWithDistanceOutsideAndNeverExtrapolates) {
   EXPECT_NE(p.note.find("T/R0"), std::string::npos) << p.note;
   EXPECT_NE(p.note.find("not extrapolated"), std::string::npos) << p.note;
   EXPECT_NEAR(p.outside_distance, (4.78 - 4.0) / 3.9 / ((4.0 - 2.6) / 3.9), 1e-9);
-  EXPECT_DOUBLE_EQ(p.dp_c_pa, m.predict(edge).dp_c_pa);  // clamped to the nearest table point
+  // Clamped to the nearest table point; `edge` is that node only to the table's printed 10 digits.
+  EXPECT_NEAR(p.dp_c_pa, m.predict(edge).dp_c_pa, 1e-12 * p.dp_c_pa);
   m.dp_c_pa(out);
   m.dp_c_pa(edge);
   ASSERT_EQ(warnings.size(), 1u);

@@ -39,6 +39,44 @@ std::vector<StoredCriticalRow> grid() {
   return rows;
 }
 
+// The grid's rows with the cell's mesh turned by `turn` degrees and ΔP_c scaled by `factor`.
+std::vector<StoredCriticalRow> turned_grid(double turn, double factor) {
+  std::vector<StoredCriticalRow> rows = grid();
+  for (auto& r : rows) {
+    json e = json::parse(r.evaluation_json);
+    e["scene"]["cell-turn-deg"] = turn;
+    r.evaluation_json = e.dump();
+    r.result.dp_c_pa *= factor;
+  }
+  return rows;
+}
+
+TEST(TableFromStore, PointsThatDifferOnlyInTheMeshTurnAreOneNodeTheirMean) {
+  std::vector<StoredCriticalRow> rows;
+  for (const auto& [turn, factor] : std::vector<std::pair<double, double>>{{0.0, 0.9}, {30.0, 1.0}, {60.0, 1.1}}) {
+    const auto g = turned_grid(turn, factor);
+    rows.insert(rows.end(), g.begin(), g.end());
+  }
+  const TableFromStore t = table_from_store(rows, "pcrit table");
+  EXPECT_EQ(t.points, 8);
+  const double r0 = 3.9e-6, gs = 5e-6;
+  // Node T 2.6, w 2.4, κ 1e-19: the mean of 0.9, 1.0 and 1.1 × 62.4 Pa.
+  EXPECT_NEAR(t.table.at(0, 0, 0), 62.4 * r0 / gs, 1e-9);
+  const std::string turns = t.table.provenance.at("mesh_turns");
+  EXPECT_NE(turns.find("3 turns"), std::string::npos) << turns;
+  EXPECT_NE(turns.find("0, 30, 60°"), std::string::npos) << turns;
+  // Standard error of the mean of 0.9, 1.0, 1.1 (relative): 0.1/√3 = 5.8 %.
+  EXPECT_NE(turns.find("5.8 % at most"), std::string::npos) << turns;
+  // A node missing a turn would average another mesh: refused, naming it.
+  rows.pop_back();
+  try {
+    table_from_store(rows, "pcrit table");
+    FAIL() << "a node without one of the turns was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("the same mesh turns"), std::string::npos) << e.what();
+  }
+}
+
 TEST(TableFromStore, RetriedPointsAreTakenFromTheirConvergedResultAndNamed) {
   std::vector<StoredCriticalRow> rows = grid();
   // T 4.0, w 2.4, κ 1e-19: failed first, converged on a rerun from another first pressure.

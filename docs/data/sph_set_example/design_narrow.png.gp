@@ -1,6 +1,6 @@
 set terminal pngcairo size 900,650 enhanced font 'Sans,11'
 set output 'docs/data/sph_set_example/design_narrow.png'
-set cbrange [6.40016:6.74593]
+set cbrange [6.39828:6.74593]
 set key bottom right opaque
 set view map
 set pm3d map
@@ -11,7 +11,7 @@ set cblabel 'separation S'
 set title 'Separation of G_s = 5.3 vs 16 µN/m (CV 0.1, step 0.3 Pa); grey: stiff μ+2σ > 30 Pa or censored'
 set xrange [2.6:4]
 set yrange [1.7:2]
-splot 'docs/data/sph_set_example/design_narrow.png.dat' using 1:2:($4 > 0 ? $3 : 1/0) with pm3d notitle, '' using 1:2:($4 > 0 ? 1/0 : 6.40016) with points pt 5 ps 0.5 lc rgb 'grey' notitle, '-' using 1:2:3 with points pt 3 ps 3 lw 3 lc rgb 'black' title 'optimum'
+splot 'docs/data/sph_set_example/design_narrow.png.dat' using 1:2:($4 > 0 ? $3 : 1/0) with pm3d notitle, '' using 1:2:($4 > 0 ? 1/0 : 6.39828) with points pt 5 ps 0.5 lc rgb 'grey' notitle, '-' using 1:2:3 with points pt 3 ps 3 lw 3 lc rgb 'black' title 'optimum'
 4 2 6.74593
 e
 

@@ -7,5 +7,5 @@ set size square
 set xlabel 'measured ΔP_c [Pa] (error bars: σ)'
 set ylabel 'fitted ΔP_c [Pa]'
 set title 'Data against the fitted surrogate model (filled) and Young–Laplace (open)'
-plot x with lines lc rgb 'black' dt 2 title 'parity', 'docs/data/sph_set_example/fit.png.dat' index 0 using 3:5:4 with xerrorbars lc 1 pt 5 ps 0.8 title 'healthy: surrogate G_s = 5.4 µN/m', '' index 0 using 3:6 with points lc 1 pt 4 ps 1.0 title 'healthy: Young–Laplace T_c = 4.14 µN/m', 'docs/data/sph_set_example/fit.png.dat' index 1 using 3:5:4 with xerrorbars lc 2 pt 5 ps 0.8 title 'ring: surrogate G_s = 15.9 µN/m', '' index 1 using 3:6 with points lc 2 pt 4 ps 1.0 title 'ring: Young–Laplace T_c = 11.2 µN/m'
+plot x with lines lc rgb 'black' dt 2 title 'parity', 'docs/data/sph_set_example/fit.png.dat' index 0 using 3:5:4 with xerrorbars lc 1 pt 5 ps 0.8 title 'healthy: surrogate G_s = 5.38 µN/m', '' index 0 using 3:6 with points lc 1 pt 4 ps 1.0 title 'healthy: Young–Laplace T_c = 4.07 µN/m', 'docs/data/sph_set_example/fit.png.dat' index 1 using 3:5:4 with xerrorbars lc 2 pt 5 ps 0.8 title 'ring: surrogate G_s = 15.9 µN/m', '' index 1 using 3:6 with points lc 2 pt 4 ps 1.0 title 'ring: Young–Laplace T_c = 11.2 µN/m'
 
