@@ -16,13 +16,27 @@ const gsl_interp_type* monotone_type(std::size_t n) {
   return n >= gsl_interp_type_min_size(gsl_interp_steffen) ? gsl_interp_steffen : gsl_interp_linear;
 }
 
-// ys(x) through (xs, ys) by monotone_type: one allocation, freed on return.
+// A workspace per axis length and thread, so that a query allocates nothing (gsl_interp_init
+// recomputes the slopes into it).
+gsl_interp* workspace(std::size_t n) {
+  struct Pool {
+    std::vector<gsl_interp*> by_n;
+    ~Pool() {
+      for (auto* p : by_n)
+        if (p) gsl_interp_free(p);
+    }
+  };
+  thread_local Pool pool;
+  if (pool.by_n.size() <= n) pool.by_n.resize(n + 1, nullptr);
+  if (!pool.by_n[n]) pool.by_n[n] = gsl_interp_alloc(monotone_type(n), n);
+  return pool.by_n[n];
+}
+
+// ys(x) through (xs, ys) by monotone_type.
 double monotone_at(const std::vector<double>& xs, const double* ys, double x) {
-  gsl_interp* interp = gsl_interp_alloc(monotone_type(xs.size()), xs.size());
+  gsl_interp* interp = workspace(xs.size());
   gsl_interp_init(interp, xs.data(), ys, xs.size());
-  const double v = gsl_interp_eval(interp, xs.data(), ys, x, nullptr);
-  gsl_interp_free(interp);
-  return v;
+  return gsl_interp_eval(interp, xs.data(), ys, x, nullptr);
 }
 }  // namespace
 
