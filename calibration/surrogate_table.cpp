@@ -8,6 +8,7 @@
 
 #include "calibration/csv_reader.hpp"
 #include "solver/common/errors.hpp"
+#include "solver/common/format.hpp"
 
 namespace pcrit::calib {
 
@@ -222,6 +223,45 @@ SurrogateTable make_surrogate_table(const std::vector<CriticalPressureSample>& s
   if (!t.any_censored()) t.censored.clear();
   if (max_spread) *max_spread = spread;
   return t;
+}
+
+void add_mesh_turns(const std::vector<CriticalPressureSample>& samples, const std::vector<double>& turn_deg,
+                    double r0_m, std::map<std::string, std::string>& provenance) {
+  std::map<std::string, std::vector<double>> turns, f;  // by node: its turns, F of its uncensored samples
+  for (std::size_t m = 0; m < samples.size(); ++m) {
+    const auto& s = samples[m];
+    char key[200];
+    std::snprintf(key, sizeof key, "T %.6g µm, w %.6g µm, G_s %.6g N/m, κ %.6g J", s.t_m * 1e6, s.w_m * 1e6,
+                  s.gs_n_per_m, s.kappa_j);
+    turns[key].push_back(turn_deg.at(m));
+    if (!s.censored) f[key].push_back(s.dp_c_pa * r0_m / s.gs_n_per_m);
+  }
+  auto listed = [](const std::vector<double>& v) {
+    std::string out;
+    for (double x : v) out += (out.empty() ? "" : ", ") + short_number(x);
+    return out;
+  };
+  for (auto& [k, t] : turns) std::sort(t.begin(), t.end());
+  const auto& [first_node, first] = *turns.begin();
+  for (const auto& [k, t] : turns)
+    if (t != first)
+      throw InputError("the nodes do not hold the same mesh turns: " + k + " has " + listed(t) + "°, " + first_node +
+                       " has " + listed(first) + "°; a node's mean must be over the same turns");
+  if (first.size() < 2) return;
+  std::vector<double> se;
+  for (const auto& [k, v] : f) {
+    if (v.size() < 2) continue;
+    double mean = 0, ss = 0;
+    for (double x : v) mean += x / v.size();
+    for (double x : v) ss += (x - mean) * (x - mean);
+    se.push_back(std::sqrt(ss / (v.size() - 1) / v.size()) / mean);
+  }
+  std::sort(se.begin(), se.end());
+  char buf[240];
+  std::snprintf(buf, sizeof buf, "each node the mean over %zu turns of the cell's mesh (%s°); standard error of a "
+                "node's mean %.2g %% at most, %.2g %% median", first.size(), listed(first).c_str(),
+                se.empty() ? 0.0 : 100 * se.back(), se.empty() ? 0.0 : 100 * se[se.size() / 2]);
+  provenance["mesh_turns"] = buf;
 }
 
 }  // namespace pcrit::calib

@@ -68,4 +68,11 @@ struct CriticalPressureSample {
 SurrogateTable make_surrogate_table(const std::vector<CriticalPressureSample>& samples, double r0_m,
                                     std::map<std::string, std::string> provenance, double* max_spread = nullptr);
 
+// samples[m] was computed with the cell's mesh turned by turn_deg[m] (Scene::cell_turn_deg); samples
+// that differ only in the turn are one node, their mean. InputError unless every node holds the same
+// turns (else the means would be of different meshes). With more than one turn, adds the provenance
+// line `mesh_turns`: the turns and the standard error of a node's mean, largest and median.
+void add_mesh_turns(const std::vector<CriticalPressureSample>& samples, const std::vector<double>& turn_deg,
+                    double r0_m, std::map<std::string, std::string>& provenance);
+
 }  // namespace pcrit::calib

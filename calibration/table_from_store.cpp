@@ -1,7 +1,6 @@
 #include "calibration/table_from_store.hpp"
 
 #include <algorithm>
-#include <cmath>
 #include <cstdio>
 #include <map>
 #include <set>
@@ -9,7 +8,6 @@
 #include <nlohmann/json.hpp>
 
 #include "solver/common/errors.hpp"
-#include "solver/common/format.hpp"
 
 namespace pcrit::calib {
 
@@ -41,50 +39,6 @@ std::string node_key(const json& s) {
   std::snprintf(key, sizeof key, "%.12g %.12g %.12g %.12g", s["t-um"].get<double>(), s["w-um"].get<double>(),
                 s["gs-n-per-m"].get<double>(), s["kappa-j"].get<double>());
   return key;
-}
-
-// Every node must hold the same mesh turns, else their means would be of different meshes.
-// Provenance line `mesh_turns` when there is more than one: the turns and the standard error of
-// a node's mean (F of its converged turns), largest and median.
-void check_mesh_turns(const std::vector<CriticalPressureSample>& samples, const std::vector<json>& scenes, double r0_m,
-                      std::map<std::string, std::string>& provenance) {
-  std::map<std::string, std::vector<double>> turns, f;
-  std::map<std::string, std::string> labels;
-  for (std::size_t m = 0; m < samples.size(); ++m) {
-    const std::string k = node_key(scenes[m]);
-    turns[k].push_back(turn_of(scenes[m]));
-    if (!samples[m].censored) f[k].push_back(samples[m].dp_c_pa * r0_m / samples[m].gs_n_per_m);
-    json s = scenes[m];
-    s.erase("cell-turn-deg");
-    labels[k] = label(s);
-  }
-  for (auto& [k, t] : turns) std::sort(t.begin(), t.end());
-  const std::vector<double>& first = turns.begin()->second;
-  for (const auto& [k, t] : turns)
-    if (t != first) {
-      std::string a, b;
-      for (double x : first) a += (a.empty() ? "" : ", ") + short_number(x);
-      for (double x : t) b += (b.empty() ? "" : ", ") + short_number(x);
-      throw InputError("--db: the nodes do not hold the same mesh turns: " + labels[k] + " has " + b + "°, " +
-                       labels.begin()->second + " has " + a + "°; a node's mean must be over the same turns");
-    }
-  if (first.size() < 2) return;
-  std::vector<double> se;
-  for (const auto& [k, v] : f) {
-    if (v.size() < 2) continue;
-    double mean = 0, ss = 0;
-    for (double x : v) mean += x / v.size();
-    for (double x : v) ss += (x - mean) * (x - mean);
-    se.push_back(std::sqrt(ss / (v.size() - 1) / v.size()) / mean);
-  }
-  std::string list;
-  for (double x : first) list += (list.empty() ? "" : ", ") + short_number(x);
-  std::sort(se.begin(), se.end());
-  char buf[200];
-  std::snprintf(buf, sizeof buf, "each node the mean over %zu turns of the cell's mesh (%s°); standard error of a "
-                "node's mean %.2g %% at most, %.2g %% median", first.size(), list.c_str(),
-                se.empty() ? 0.0 : 100 * se.back(), se.empty() ? 0.0 : 100 * se[se.size() / 2]);
-  provenance["mesh_turns"] = buf;
 }
 
 // What a point's ΔP_c depends on besides its coordinates. The first pressure and the bracket's
@@ -287,7 +241,13 @@ TableFromStore table_from_store(const std::vector<StoredCriticalRow>& rows, cons
   std::string notes;
   for (const auto& n : out.notes) notes += (notes.empty() ? "" : "; ") + n;
   if (!notes.empty()) provenance["notes"] = notes;
-  check_mesh_turns(samples, sample_scenes, r0_m, provenance);
+  std::vector<double> turns;
+  for (const auto& sc : sample_scenes) turns.push_back(turn_of(sc));
+  try {
+    add_mesh_turns(samples, turns, r0_m, provenance);
+  } catch (const InputError& e) {
+    throw InputError(std::string("--db: ") + e.what());
+  }
   out.table = make_surrogate_table(samples, r0_m, provenance);
   return out;
 }

@@ -5,6 +5,9 @@
 #include <cstdio>
 #include <fstream>
 #include <iterator>
+#include <sstream>
+#include <string>
+#include <vector>
 
 #include "tests/cli/cli_runner.hpp"
 
@@ -84,6 +87,46 @@ TEST(SweepCli, GridAndDatabaseAreChecked) {
   EXPECT_NE(r.output.find("t-um"), std::string::npos) << r.output;
 }
 
+
+// With the mesh turn as a grid axis, the sweep's table and `pcrit table` on its database both make
+// a node the mean of its turns and name the turns in the provenance.
+TEST(SweepCli, AMeshTurnAxisIsAveragedIntoEachNode) {
+  const std::string dir = ::testing::TempDir();
+  std::remove((dir + "turns.db").c_str());
+  const std::string sweep = "sweep --config " + source_path("data/scenes/wu2015.toml") +
+                            " --d-over-r0 0.3 --method quasi-static --dp-step-pa 2 --tol 0.05 --db " + dir +
+                            "turns.db --grid \"cell_turn_deg=0,45 t_um=3.0,3.6 w_um=2.7,3.0 kappa_j=2e-19,4e-19\" --csv " +
+                            dir + "turns.csv --surrogate-table " + dir + "turns_table.csv";
+  CliResult r = run_pcrit(sweep);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  r = run_pcrit("table --db " + dir + "turns.db --out " + dir + "turns_from_db.csv");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("8 points, 2 × 2 × 2 nodes"), std::string::npos) << r.output;
+  // The node T 3.0, w 2.7 µm, κ 2e-19 J: the mean of its two turns' ΔP_c (CSV rows 1 and 9).
+  std::ifstream csv(dir + "turns.csv");
+  std::string line;
+  std::vector<double> dp;
+  std::getline(csv, line);
+  while (std::getline(csv, line)) {
+    std::vector<std::string> f;
+    std::stringstream ss(line);
+    for (std::string x; std::getline(ss, x, ',');) f.push_back(x);
+    if (std::stod(f[1]) == 3.0 && std::stod(f[2]) == 2.7 && std::stod(f[3]) == 2e-19) dp.push_back(std::stod(f[4]));
+  }
+  ASSERT_EQ(dp.size(), 2u);
+  for (const char* table : {"turns_table.csv", "turns_from_db.csv"}) {
+    std::ifstream in(dir + table);
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    EXPECT_NE(text.find("# mesh_turns: each node the mean over 2 turns of the cell's mesh (0, 45°)"), std::string::npos)
+        << table << "\n" << text;
+    r = run_pcrit(std::string("predict --table ") + dir + table + " --t-um 3.0 --w-um 2.7 --kappa-j 2e-19 --json " + dir +
+                  "turns_pred.json");
+    ASSERT_EQ(r.exit_code, 0) << r.output;
+    std::ifstream pred(dir + "turns_pred.json");
+    const std::string p((std::istreambuf_iterator<char>(pred)), std::istreambuf_iterator<char>());
+    EXPECT_NEAR(std::stod(p.substr(p.find("\"dp_c_pa\":") + 10)) / (0.5 * (dp[0] + dp[1])), 1.0, 1e-5) << table;
+  }
+}
 
 // A quasi-static sweep over a 2 × 2 × 2 grid becomes a surrogate table that reproduces the
 // sweep at its nodes, with the provenance the table format requires; a rerun is served from
