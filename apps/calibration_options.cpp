@@ -17,25 +17,23 @@ void add_model_options(CLI::App* sub, std::shared_ptr<calib::ModelChoice> choice
   if (with_tension) add_young_laplace_options(sub, choice);
 }
 
-void describe_tables(const calib::ModelChoice& choice, nlohmann::json& j) {
-  if (choice.name != "surrogate") return;
+nlohmann::json report_tables(const calib::ModelChoice& choice) {
+  nlohmann::json j = nlohmann::json::object();
+  if (choice.name != "surrogate") return j;
   nlohmann::json names = nlohmann::json::array(), provenance = nlohmann::json::array();
   for (const auto& m : calib::surrogate_tables(choice)) {
+    const auto& p = m.table.provenance;
+    std::printf("table: %s — %s; %s; code %s\n", m.label.c_str(), p.at("source").c_str(), p.at("resolution").c_str(),
+                p.at("code_version").c_str());
     names.push_back(m.label);
-    nlohmann::json p = nlohmann::json::object();
-    for (const char* key : {"source", "resolution", "code_version"}) p[key] = m.table.provenance.at(key);
-    p["table"] = m.label;
-    provenance.push_back(p);
+    provenance.push_back({{"table", m.label},
+                          {"source", p.at("source")},
+                          {"resolution", p.at("resolution")},
+                          {"code_version", p.at("code_version")}});
   }
   j["table"] = names.size() == 1 ? names[0] : names;
   j["table_provenance"] = provenance.size() == 1 ? provenance[0] : provenance;
-}
-
-void print_tables(const calib::ModelChoice& choice) {
-  if (choice.name != "surrogate") return;
-  for (const auto& m : calib::surrogate_tables(choice))
-    std::printf("table: %s — %s; %s; code %s\n", m.label.c_str(), m.table.provenance.at("source").c_str(),
-                m.table.provenance.at("resolution").c_str(), m.table.provenance.at("code_version").c_str());
+  return j;
 }
 
 void add_young_laplace_options(CLI::App* sub, std::shared_ptr<calib::ModelChoice> choice) {

@@ -15,14 +15,12 @@ namespace pcrit::cli {
 void add_model_options(CLI::App* sub, std::shared_ptr<calib::ModelChoice> choice, const std::vector<std::string>& models,
                        bool with_tension);
 
-// What a surrogate choice answers from, for its JSON: "table" names the table(s) (the path as a
-// string for one, as scripts read it; a list for several; the built-in default by its repository
-// path and "(built in)"), "table_provenance" gives each one's source, resolution and code_version.
-// Nothing for another model.
-void describe_tables(const calib::ModelChoice& choice, nlohmann::json& j);
-
-// The same as one printed line per table: "table: NAME — SOURCE; RESOLUTION; code VERSION".
-void print_tables(const calib::ModelChoice& choice);
+// What a surrogate choice answers from, loaded once: prints one line per table, "table: NAME —
+// SOURCE; RESOLUTION; code VERSION", and returns the JSON fields "table" (the path as a string for
+// one table, as scripts read it; a list for several; the built-in default by its repository path
+// and "(built in)") and "table_provenance" (each one's source, resolution and code_version). An
+// empty object, and nothing printed, for another model.
+nlohmann::json report_tables(const calib::ModelChoice& choice);
 
 // --tension-n-per-m and --rear-radius-um only.
 void add_young_laplace_options(CLI::App* sub, std::shared_ptr<calib::ModelChoice> choice);

@@ -59,7 +59,7 @@ Command register_design(CLI::App& app) {
             o->w_hi_m = (*w_range)[1] * 1e-6;
             calib::validate_design_options(*o);
             auto model = calib::make_model(*choice, *scene);
-            print_tables(*choice);
+            const nlohmann::json tables = report_tables(*choice);
             const auto r = calib::optimise_design(*model, *o);
             const auto& e = r.optimum;
             for (const auto& w : r.warnings) std::fprintf(stderr, "pcrit: warning: %s: %s\n", model->name().c_str(), w.c_str());
@@ -67,23 +67,8 @@ Command register_design(CLI::App& app) {
               std::fprintf(stderr, "pcrit: warning: no (T, w) in the bounds keeps the stiff population below --max-dp-pa"
                                    " where the model has a critical pressure (not censored); reporting the least"
                                    " infeasible point\n");
-            // An optimum on a fabrication bound would move with the bound: say which, and whether the
-            // model's own domain ends there too (then it cannot say what lies beyond).
-            std::vector<std::string> on_bounds;
-            const double near_m = 1e-3 * std::min(o->t_hi_m - o->t_lo_m, o->w_hi_m - o->w_lo_m);
-            auto bound = [&](const char* name, double dt_m, double dw_m) {
-              const calib::Prediction beyond =
-                  model->predict({e.t_m + dt_m, e.w_m + dw_m, o->healthy_gs_n_per_m, o->kappa_j});
-              on_bounds.push_back(std::string(name) + " bound" +
-                                  (beyond.outside_distance > 0.0 ? ", which is the model's edge" : ""));
-            };
-            const double step_m = 10 * near_m;
-            if (e.t_m - o->t_lo_m <= near_m) bound("--t-range low", -step_m, 0);
-            if (o->t_hi_m - e.t_m <= near_m) bound("--t-range high", step_m, 0);
-            if (e.w_m - o->w_lo_m <= near_m) bound("--w-range low", 0, -step_m);
-            if (o->w_hi_m - e.w_m <= near_m) bound("--w-range high", 0, step_m);
             std::string bounds;
-            for (const auto& b : on_bounds) bounds += (bounds.empty() ? " (on the " : "; ") + b;
+            for (const auto& b : r.on_bounds) bounds += (bounds.empty() ? " (on the " : "; ") + b;
             if (!bounds.empty()) bounds += ")";
             std::printf("optimum T = %.4f µm, w = %.4f µm%s: separation S = %.4g\n", e.t_m * 1e6, e.w_m * 1e6,
                         bounds.c_str(), e.separation);
@@ -118,12 +103,12 @@ Command register_design(CLI::App& app) {
                                 {"measure", "(mu_stiff - mu_healthy) / sqrt(sd_h^2 + sd_s^2 + (step/sqrt 12)^2), "
                                             "subject to mu_stiff + 2 sd_s <= max_dp_pa"},
                                 {"warnings", r.warnings},
-                                {"on_bounds", on_bounds},
+                                {"on_bounds", r.on_bounds},
                                 {"png", plotted ? *png_path : std::string()}};
             // With several tables: the one that answers at the optimum (a seam is a step in the map).
             const std::string used = model->source_at(e.t_m, e.w_m);
             if (!used.empty()) j["table_used"] = used;
-            describe_tables(*choice, j);
+            j.update(tables);
             j["wall_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
             write_json(*json_path, j);
             return 0;

@@ -52,7 +52,7 @@ Command register_fit(CLI::App& app) {
                   "--model sph: a fit evaluates ΔP_c hundreds of times per data point, each an SPH bisection of "
                   "minutes; build a table with `pcrit sweep` and fit with --model surrogate --table FILE");
             auto model = calib::make_model(*choice, *scene);
-            print_tables(*choice);
+            const nlohmann::json tables = report_tables(*choice);
             calib::GroupFitOptions opt;
             opt.method = *method == "ceres" ? calib::FitMethod::Ceres
                          : *method == "nlopt" ? calib::FitMethod::Nlopt
@@ -101,7 +101,7 @@ Command register_fit(CLI::App& app) {
                                 {"r0_m", opt.r0_m},
                                 {"groups", groups},
                                 {"png", plotted ? *png_path : std::string()}};
-            describe_tables(*choice, j);
+            j.update(tables);
             j["wall_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
             write_json(*json_path, j);
             return 0;

@@ -38,7 +38,7 @@ Command register_isostiffness(CLI::App& app) {
             validate_scene(*scene);
             if (!png_path->empty() && csv_path->empty()) throw InputError("--png: needs --csv (the plotted data)");
             auto model = calib::make_model(*choice, *scene);
-            print_tables(*choice);
+            const nlohmann::json tables = report_tables(*choice);
             const auto c = calib::isostiffness_curves(*model, scene->geometry.t_m, scene->membrane.kappa_j, *gs_list,
                                                       (*w_range)[0] * 1e-6, (*w_range)[1] * 1e-6, *n_w);
             std::printf("%8s", "w [µm]");
@@ -68,7 +68,7 @@ Command register_isostiffness(CLI::App& app) {
             nlohmann::json j = {{"model", model->name()}, {"t_m", c.t_m},   {"kappa_j", c.kappa_j},
                                 {"w_m", c.w_m},           {"curves", curves}, {"csv", *csv_path},
                                 {"png", plotted ? *png_path : std::string()}};
-            describe_tables(*choice, j);
+            j.update(tables);
             j["wall_s"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
             write_json(*json_path, j);
             return 0;

@@ -34,9 +34,8 @@ Command register_predict(CLI::App& app) {
               if (choice->table_paths.size() > 1)
                 throw InputError("--check-table: needs one --table or none (the default; it checks one table's "
                                  "interpolation; got " + std::to_string(choice->table_paths.size()) + ")");
-              const auto tables = calib::surrogate_tables(*choice);
-              const calib::SurrogateTable& table = tables.front().table;
-              print_tables(*choice);
+              const nlohmann::json tables = report_tables(*choice);
+              const calib::SurrogateTable table = std::move(calib::surrogate_tables(*choice).front().table);
               nlohmann::json axes = nlohmann::json::array();
               for (const auto& e : calib::holdout_errors(table, scene->membrane.shape.r0_m)) {
                 std::printf("%-10s held out %4d nodes: max |rel. error| %.3e (at t %.4g, w %.4g, kappa_hat %.4g), rms %.3e\n",
@@ -49,7 +48,7 @@ Command register_predict(CLI::App& app) {
                                 {"rms_rel_error", e.rms_rel}, {"n_censored_skipped", e.n_censored_skipped}});
               }
               nlohmann::json j = {{"holdout", axes}};
-              describe_tables(*choice, j);
+              j.update(tables);
               write_json(*json_path, j);
               return 0;
             }
@@ -74,8 +73,7 @@ Command register_predict(CLI::App& app) {
                                 {"outside_table_distance", r.outside_distance},
                                 {"warning", r.note}};
             if (choice->name == "young-laplace") j["tension_n_per_m"] = choice->tension_n_per_m;
-            print_tables(*choice);
-            describe_tables(*choice, j);
+            j.update(report_tables(*choice));
             if (choice->name == "surrogate") {
               // With several tables: the one that answered (a seam between resolutions is a step).
               const std::string used = model->source_at(p.t_m, p.w_m);

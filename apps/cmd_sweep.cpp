@@ -47,7 +47,7 @@ void print_point(const SweepPointResult& r, const SweepProgress& p) {
 
 calib::CriticalPressureSample sample_at(const GridPoint& p, double dp_c_pa) {
   const Scene& s = p.scene;
-  return {s.geometry.t_m, s.geometry.w_m, s.membrane.gs_n_per_m, s.membrane.kappa_j, dp_c_pa};
+  return {s.geometry.t_m, s.geometry.w_m, s.membrane.gs_n_per_m, s.membrane.kappa_j, dp_c_pa, false, s.cell_turn_deg};
 }
 
 // Before any run: the grid must fill a full (T/R0, w/R0, κ̂) table (the same check as the
@@ -66,21 +66,19 @@ void check_table_grid(const std::vector<GridPoint>& points, const Scene& base) {
 void write_table(const std::string& path, const Scene& base, const CriticalCliOptions& opts,
                  const std::vector<SweepPointResult>& results, const std::string& command) {
   std::vector<calib::CriticalPressureSample> samples;
-  std::vector<double> turns;  // a node is the mean of its mesh turns
   for (const auto& r : results) {
     if (!r.converged)
       throw NumericalError("sweep_not_converged", r.evaluations,
                            "--surrogate-table: a point ended with status '" + r.status + "' (bracket [" +
                                std::to_string(r.lo_pa) + ", " + std::to_string(r.hi_pa) + "] Pa); no table written");
     samples.push_back(sample_at(r.point, r.dp_c_pa));
-    turns.push_back(r.point.scene.cell_turn_deg);
   }
-  auto provenance = calib::sweep_table_provenance(opts.method != "quasi-static", base.d_over_r0,
-                                                  opts.critical.bisection.rel_tol, base.membrane.shape.r0_m,
-                                                  kCodeVersion, command);
-  calib::add_mesh_turns(samples, turns, base.membrane.shape.r0_m, provenance);
   double spread = 0;
-  const calib::SurrogateTable t = calib::make_surrogate_table(samples, base.membrane.shape.r0_m, provenance, &spread);
+  const calib::SurrogateTable t = calib::make_surrogate_table(
+      samples, base.membrane.shape.r0_m,
+      calib::sweep_table_provenance(opts.method != "quasi-static", base.d_over_r0, opts.critical.bisection.rel_tol,
+                                    base.membrane.shape.r0_m, kCodeVersion, command),
+      &spread);
   calib::write_surrogate_table(path, t);
   std::fprintf(stderr, "surrogate table %s: %zu × %zu × %zu nodes (T/R0 × w/R0 × κ̂)%s\n", path.c_str(),
                t.t_hat.size(), t.w_hat.size(), t.kappa_hat.size(),

@@ -151,6 +151,18 @@ DesignResult optimise_design(const CriticalPressureModel& model, const DesignOpt
                   r.optimum.t_m * 1e6, r.optimum.w_m * 1e6, outside_gs.c_str());
     r.warnings.push_back(buf + outside_notes);
   }
+  // Within 1e-3 of the smaller span of a bound; the model's edge where 1e-2 beyond lies outside it.
+  const double near_m = 1e-3 * std::min(o.t_hi_m - o.t_lo_m, o.w_hi_m - o.w_lo_m);
+  auto on_bound = [&](const char* name, double dt_m, double dw_m) {
+    const Prediction beyond =
+        model.predict({r.optimum.t_m + dt_m, r.optimum.w_m + dw_m, o.healthy_gs_n_per_m, o.kappa_j});
+    r.on_bounds.push_back(std::string(name) + " bound" +
+                          (beyond.outside_distance > 0.0 ? ", which is the model's edge" : ""));
+  };
+  if (r.optimum.t_m - o.t_lo_m <= near_m) on_bound("--t-range low", -10 * near_m, 0);
+  if (o.t_hi_m - r.optimum.t_m <= near_m) on_bound("--t-range high", 10 * near_m, 0);
+  if (r.optimum.w_m - o.w_lo_m <= near_m) on_bound("--w-range low", 0, -10 * near_m);
+  if (o.w_hi_m - r.optimum.w_m <= near_m) on_bound("--w-range high", 0, 10 * near_m);
   r.evaluations = ctx.evaluations;
   for (int i = 0; i < o.map_n; ++i)
     for (int j = 0; j < o.map_n; ++j) {

@@ -56,6 +56,9 @@ struct DesignResult {
   // Corners of the box (and moduli ± CV) outside the model's domain, and the optimum if it is:
   // there the model clamps.
   std::vector<std::string> warnings;
+  // The fabrication bounds the optimum lies on ("--t-range high bound"), each with ", which is the
+  // model's edge" where the model's domain ends there too: an optimum there would move with the bound.
+  std::vector<std::string> on_bounds;
 };
 
 // Throws InputError for inconsistent options (bounds, CV, pressures) naming the option.

@@ -182,19 +182,29 @@ SurrogateTable make_surrogate_table(const std::vector<CriticalPressureSample>& s
                      std::to_string(t.kappa_hat.size()) + ")");
   const std::size_t n = t.t_hat.size() * t.w_hat.size() * t.kappa_hat.size();
   std::vector<double> lo(n, 1e300), hi(n, -1e300), sum(n, 0.0);
+  std::vector<double> sum2(n, 0.0);
   std::vector<int> count(n, 0), n_censored(n, 0);
+  std::vector<std::set<double>> turns(n);
   for (std::size_t m = 0; m < samples.size(); ++m) {
     const std::size_t idx = t.index(nearest(t.t_hat, ts[m]), nearest(t.w_hat, ws[m]), nearest(t.kappa_hat, ks[m]));
     const double f = samples[m].dp_c_pa * r0_m / samples[m].gs_n_per_m;
+    turns[idx].insert(samples[m].turn_deg);
     sum[idx] += f;
+    sum2[idx] += f * f;
     ++count[idx];
     n_censored[idx] += samples[m].censored;
     lo[idx] = std::min(lo[idx], f);
     hi[idx] = std::max(hi[idx], f);
   }
   double spread = 0.0;
+  std::vector<double> standard_error;  // of an uncensored node's mean, relative
   t.f.resize(n);
   t.censored.assign(n, 0);
+  auto listed = [](const std::set<double>& v) {
+    std::string out;
+    for (double x : v) out += (out.empty() ? "" : ", ") + short_number(x);
+    return out;
+  };
   for (std::size_t k = 0; k < t.kappa_hat.size(); ++k)
     for (std::size_t i = 0; i < t.t_hat.size(); ++i)
       for (std::size_t j = 0; j < t.w_hat.size(); ++j) {
@@ -212,56 +222,37 @@ SurrogateTable make_surrogate_table(const std::vector<CriticalPressureSample>& s
                         t.t_hat[i] * r0_m * 1e6, t.w_hat[j] * r0_m * 1e6, t.kappa_hat[k]);
           throw InputError(buf);
         }
+        if (turns[idx] != turns[0]) {
+          char buf[200];
+          std::snprintf(buf, sizeof buf, "surrogate table: the nodes do not hold the same mesh turns: T = %.4g µm, w = %.4g µm, "
+                        "kappa_hat = %.4g has ", t.t_hat[i] * r0_m * 1e6, t.w_hat[j] * r0_m * 1e6, t.kappa_hat[k]);
+          throw InputError(buf + listed(turns[idx]) + "°, the first node " + listed(turns[0]) +
+                           "°; a node's mean must be over the same turns");
+        }
         t.censored[idx] = n_censored[idx] > 0;
         if (t.censored[idx]) {
           t.f[idx] = hi[idx];  // by the scaling every sample bounds the same F from below: the tightest
         } else {
           t.f[idx] = sum[idx] / count[idx];
           spread = std::max(spread, (hi[idx] - lo[idx]) / t.f[idx]);
+          const double c = count[idx];
+          if (c > 1)
+            standard_error.push_back(
+                std::sqrt(std::max(0.0, sum2[idx] - c * t.f[idx] * t.f[idx]) / (c - 1) / c) / t.f[idx]);
         }
       }
+  if (turns[0].size() > 1) {
+    std::sort(standard_error.begin(), standard_error.end());
+    char buf[240];
+    std::snprintf(buf, sizeof buf, "each node the mean over %zu turns of the cell's mesh (%s°); standard error of a "
+                  "node's mean %.2g %% at most, %.2g %% median", turns[0].size(), listed(turns[0]).c_str(),
+                  standard_error.empty() ? 0.0 : 100 * standard_error.back(),
+                  standard_error.empty() ? 0.0 : 100 * standard_error[standard_error.size() / 2]);
+    t.provenance["mesh_turns"] = buf;
+  }
   if (!t.any_censored()) t.censored.clear();
   if (max_spread) *max_spread = spread;
   return t;
-}
-
-void add_mesh_turns(const std::vector<CriticalPressureSample>& samples, const std::vector<double>& turn_deg,
-                    double r0_m, std::map<std::string, std::string>& provenance) {
-  std::map<std::string, std::vector<double>> turns, f;  // by node: its turns, F of its uncensored samples
-  for (std::size_t m = 0; m < samples.size(); ++m) {
-    const auto& s = samples[m];
-    char key[200];
-    std::snprintf(key, sizeof key, "T %.6g µm, w %.6g µm, G_s %.6g N/m, κ %.6g J", s.t_m * 1e6, s.w_m * 1e6,
-                  s.gs_n_per_m, s.kappa_j);
-    turns[key].push_back(turn_deg.at(m));
-    if (!s.censored) f[key].push_back(s.dp_c_pa * r0_m / s.gs_n_per_m);
-  }
-  auto listed = [](const std::vector<double>& v) {
-    std::string out;
-    for (double x : v) out += (out.empty() ? "" : ", ") + short_number(x);
-    return out;
-  };
-  for (auto& [k, t] : turns) std::sort(t.begin(), t.end());
-  const auto& [first_node, first] = *turns.begin();
-  for (const auto& [k, t] : turns)
-    if (t != first)
-      throw InputError("the nodes do not hold the same mesh turns: " + k + " has " + listed(t) + "°, " + first_node +
-                       " has " + listed(first) + "°; a node's mean must be over the same turns");
-  if (first.size() < 2) return;
-  std::vector<double> se;
-  for (const auto& [k, v] : f) {
-    if (v.size() < 2) continue;
-    double mean = 0, ss = 0;
-    for (double x : v) mean += x / v.size();
-    for (double x : v) ss += (x - mean) * (x - mean);
-    se.push_back(std::sqrt(ss / (v.size() - 1) / v.size()) / mean);
-  }
-  std::sort(se.begin(), se.end());
-  char buf[240];
-  std::snprintf(buf, sizeof buf, "each node the mean over %zu turns of the cell's mesh (%s°); standard error of a "
-                "node's mean %.2g %% at most, %.2g %% median", first.size(), listed(first).c_str(),
-                se.empty() ? 0.0 : 100 * se.back(), se.empty() ? 0.0 : 100 * se[se.size() / 2]);
-  provenance["mesh_turns"] = buf;
 }
 
 }  // namespace pcrit::calib

@@ -58,21 +58,19 @@ namespace pcrit::calib {
 struct CriticalPressureSample {
   double t_m, w_m, gs_n_per_m, kappa_j, dp_c_pa;
   bool censored = false;  // dp_c_pa is the highest blocked pressure, a lower bound (see above)
+  double turn_deg = 0.0;  // the cell's mesh turn it was computed with (Scene::cell_turn_deg)
 };
 
 // Turns SPH results into a table in the dimensionless form F = ΔP_c R0/G_s at
 // (T/R0, w/R0, κ/(G_s R0²)). Coordinates equal to 1e-9 relative are one node; the samples must
 // fill a full grid (else InputError naming the missing node). Samples at the same node (e.g. two
-// G_s at one κ̂, a check of the scaling) are averaged and their spread is returned in *max_spread;
+// G_s at one κ̂, a check of the scaling, or several mesh turns) are averaged and their spread is
+// returned in *max_spread; every node must hold the same mesh turns (else InputError: the means
+// would be of different meshes), and with more than one the provenance line `mesh_turns` names them
+// with the standard error of a node's mean, largest and median;
 // a node may not mix censored and uncensored samples (InputError).
 SurrogateTable make_surrogate_table(const std::vector<CriticalPressureSample>& samples, double r0_m,
                                     std::map<std::string, std::string> provenance, double* max_spread = nullptr);
 
-// samples[m] was computed with the cell's mesh turned by turn_deg[m] (Scene::cell_turn_deg); samples
-// that differ only in the turn are one node, their mean. InputError unless every node holds the same
-// turns (else the means would be of different meshes). With more than one turn, adds the provenance
-// line `mesh_turns`: the turns and the standard error of a node's mean, largest and median.
-void add_mesh_turns(const std::vector<CriticalPressureSample>& samples, const std::vector<double>& turn_deg,
-                    double r0_m, std::map<std::string, std::string>& provenance);
 
 }  // namespace pcrit::calib

@@ -153,12 +153,13 @@ TableFromStore table_from_store(const std::vector<StoredCriticalRow>& rows, cons
   TableFromStore out;
   auto sample = [](const json& s, double dp_pa, bool censored) {
     return CriticalPressureSample{s["t-um"].get<double>() * 1e-6, s["w-um"].get<double>() * 1e-6,
-                                  s["gs-n-per-m"].get<double>(), s["kappa-j"].get<double>(), dp_pa, censored};
+                                  s["gs-n-per-m"].get<double>(), s["kappa-j"].get<double>(), dp_pa, censored,
+                                  turn_of(s)};
   };
   std::map<int, std::vector<std::string>> by_retries;  // undecided retries of the rows used → their points
   std::map<double, std::vector<std::string>> by_safety;  // their membrane sub-step safety → their points
   std::vector<CriticalPressureSample> samples;
-  std::vector<json> sample_scenes;  // samples[m]'s scene
+  std::set<std::string> nodes;  // the samples' nodes (a node holds one sample per mesh turn)
   std::string missing;
   int n_missing = 0;
   for (const auto& [key, pt] : points) {
@@ -177,7 +178,7 @@ TableFromStore table_from_store(const std::vector<StoredCriticalRow>& rows, cons
         by_retries[pt.failure_retries].push_back(label(pt.scene));
         by_safety[pt.failure_safety].push_back(label(pt.scene));
         samples.push_back(sample(pt.scene, blocked_pa, true));
-        sample_scenes.push_back(pt.scene);
+        nodes.insert(node_key(pt.scene));
         ++out.censored;
         continue;
       }
@@ -201,7 +202,7 @@ TableFromStore table_from_store(const std::vector<StoredCriticalRow>& rows, cons
     by_retries[pt.used_retries].push_back(label(pt.scene));
     by_safety[pt.used_safety].push_back(label(pt.scene));
     samples.push_back(sample(pt.scene, use.result.dp_c_pa, false));
-    sample_scenes.push_back(pt.scene);
+    nodes.insert(node_key(pt.scene));
   }
   if (n_missing > 0)
     throw NumericalError("table_point_failed", n_missing,
@@ -210,8 +211,6 @@ TableFromStore table_from_store(const std::vector<StoredCriticalRow>& rows, cons
                                                      "if undecided, more --undecided-retries; or, where a study showed a guard's trip is "
                                                      "the physical outcome, --censor GUARD):" +
                              missing);
-  std::set<std::string> nodes;
-  for (const auto& s : sample_scenes) nodes.insert(node_key(s));
   out.points = static_cast<int>(nodes.size());
   const double table_safety = most_common(by_safety);
   for (const auto& [safety, labels] : by_safety) {
@@ -241,13 +240,6 @@ TableFromStore table_from_store(const std::vector<StoredCriticalRow>& rows, cons
   std::string notes;
   for (const auto& n : out.notes) notes += (notes.empty() ? "" : "; ") + n;
   if (!notes.empty()) provenance["notes"] = notes;
-  std::vector<double> turns;
-  for (const auto& sc : sample_scenes) turns.push_back(turn_of(sc));
-  try {
-    add_mesh_turns(samples, turns, r0_m, provenance);
-  } catch (const InputError& e) {
-    throw InputError(std::string("--db: ") + e.what());
-  }
   out.table = make_surrogate_table(samples, r0_m, provenance);
   return out;
 }

@@ -47,9 +47,7 @@ std::unique_ptr<CellInFunnel> build_cell_in_funnel(const Scene& scene, const Cou
   // rim grows by 3 %, docs/model.md, Membrane), and relaxing inside the fluid would be the
   // first part of every run.
   const Vec3 centre(funnel.chamber_centre_x_m(), o.cell_offset_y_m, 0.0);
-  sys->x_m = relaxed_shape_m(sys->membrane);
-  const Eigen::AngleAxisd turn(scene.cell_turn_deg * M_PI / 180.0, Vec3::UnitZ());
-  for (auto& p : sys->x_m) p = turn * p + centre;
+  sys->x_m = start_shape_m(sys->membrane, scene.cell_turn_deg, centre);
   double z_lo = 0, z_hi = 0, r_max = 0;
   for (const auto& q : sys->x_m) {
     z_lo = std::min(z_lo, q.z());

@@ -5,7 +5,6 @@
 // vertices catch and slip as they slide over them), so one orientation gives one sample of that
 // scatter. The replicas' mean is the estimate; their spread is the mesh's share of the error at this
 // d (docs/model.md, "The static threshold").
-#include <functional>
 #include <nlohmann/json.hpp>
 #include <vector>
 

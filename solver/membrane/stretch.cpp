@@ -105,4 +105,11 @@ Vec3List relaxed_shape_m(const MembraneModel& model, const StretchParams& params
   return run_stretch(model, p).final_vertices_m;
 }
 
+Vec3List start_shape_m(const MembraneModel& model, double turn_deg, const Vec3& centre_m) {
+  Vec3List x = relaxed_shape_m(model);
+  const Eigen::AngleAxisd turn(turn_deg * M_PI / 180.0, Vec3::UnitZ());
+  for (auto& p : x) p = turn * p + centre_m;
+  return x;
+}
+
 }  // namespace pcrit

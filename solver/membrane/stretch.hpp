@@ -51,4 +51,8 @@ StretchResult run_stretch(const MembraneModel& model, const StretchParams& param
 // can start from it instead of relaxing inside the fluid.
 Vec3List relaxed_shape_m(const MembraneModel& model, const StretchParams& params = {});
 
+// Where a run's cell starts: relaxed_shape_m turned by turn_deg about its axis of symmetry (z, the
+// mesh's own axis through the origin) and moved to `centre_m`.
+Vec3List start_shape_m(const MembraneModel& model, double turn_deg, const Vec3& centre_m);
+
 }  // namespace pcrit

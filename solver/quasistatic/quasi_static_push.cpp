@@ -47,9 +47,7 @@ QuasiStaticPush::QuasiStaticPush(const Scene& scene, const QuasiStaticOptions& o
       sealed_(funnel_, SealedPressureParams{o.wall.range_m(d_), o.seal_margin_over_d * d_, d_, o.step_width_over_d * d_,
                                             o.seal_softness_over_d * d_}) {
   // The unloaded equilibrium, lying flat, centred in the chamber (as the coupled run starts).
-  start_ = relaxed_shape_m(model_);
-  const Eigen::AngleAxisd turn(scene.cell_turn_deg * M_PI / 180.0, Vec3::UnitZ());
-  for (auto& p : start_) p = turn * p + Vec3(funnel_.chamber_centre_x_m(), 0, 0);
+  start_ = start_shape_m(model_, scene.cell_turn_deg, Vec3(funnel_.chamber_centre_x_m(), 0, 0));
   wall_.range_m = o_.wall.range_m(d_);
   // Slide it downstream until the rim is within r_c of the taper's side walls (the fluid would
   // carry it there; without a seal there is no pressure difference to push it).
