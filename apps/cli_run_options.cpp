@@ -83,6 +83,9 @@ void add_run_options(CLI::App* sub, RunOptions& r) {
       ->transform(CLI::CheckedTransformer(std::map<std::string, bool>{{"own", false}, {"fluid", true}}))
       ->default_str(r.coupling.membrane_pressure_from_fluid ? "fluid" : "own")
       ->group(g);
+  sub->add_option("--pressure-mach", r.coupling.pressure_mach,
+                  "sound speed c ≥ √(ΔP/ρ)/Ma_p: the density varies by ≈ Ma_p² under ΔP (the scene's mach-max when lower) [1]")
+      ->check(CLI::Range(1e-3, 0.3))->capture_default_str()->group(g);
   sub->add_option("--background-pressure-over-dp", r.coupling.background_over_dp,
                   "SPH background pressure p_b as a multiple of ΔP [1]")
       ->check(CLI::Range(0.0, 100.0))->capture_default_str()->group(g);

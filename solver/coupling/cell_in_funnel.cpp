@@ -115,8 +115,14 @@ std::unique_ptr<CellInFunnel> build_cell_in_funnel(const Scene& scene, const Cou
 
   // Fluid: the cell-free funnel's box and settings (sph::make_funnel_flow), with the cell's particles.
   sys->u_estimate_m_per_s = o.velocity_margin * sph::funnel_peak_velocity_estimate(scene);
-  sph::SphSettings settings =
-      sph::funnel_settings(scene, funnel, seeded.spacing_m, sys->u_estimate_m_per_s, std::max(mu_in, mu_out));
+  // With the cell's viscous term implicit, the step and the sound speed answer only to the
+  // stiffest pair an explicit (plasma) particle has: plasma with cytoplasm across the membrane.
+  const bool implicit_cell = scene.fluid.viscous_step == sph::ViscousStep::ImplicitCell;
+  const double mu_max = std::max({mu_in, mu_out, mu_membrane});
+  const double mu_step = implicit_cell ? 2.0 * mu_out * mu_max / (mu_out + mu_max) : mu_max;
+  sph::SphSettings settings = sph::funnel_settings(scene, funnel, seeded.spacing_m, sys->u_estimate_m_per_s, mu_step,
+                                                   std::min(scene.fluid.mach_max, o.pressure_mach));
+  if (implicit_cell) settings.implicit_viscosity = sph::phase_bit(sph::Phase::Cytoplasm) | sph::phase_bit(sph::Phase::Membrane);
   settings.membrane_wall_pairs = o.membrane_wall_contact == MembraneWallContact::Sph;
   settings.membrane_pressure_from_fluid = o.membrane_pressure_from_fluid;
   // The coupled run keeps the uncapped mirror it was validated with: with the cap the coarse

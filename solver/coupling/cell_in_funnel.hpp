@@ -63,6 +63,12 @@ struct CouplingOptions {
   // Background pressure p_b = background_over_dp · ΔP (suppresses the tensile instability;
   // it also sets how strongly the particle arrangement resists rearrangement).
   double background_over_dp = 1.0;
+  // Mach number of the pressure criterion of the sound speed, c ≥ √(ΔP/ρ)/Ma_p (the density
+  // varies by ≈ Ma_p² under ΔP); the scene's mach-max when that is lower. Why below the 0.1 of
+  // Morris et al.: at Ma_p = 0.1 the cell drifts through the chamber 10 % slower than at higher c,
+  // at 0.05 within 1 % (docs/results.md, "Sound speed of the coupled run"). Bounds the step only
+  // once the viscous limit is lifted (ViscousStep::ImplicitCell); the explicit scheme's c is higher.
+  double pressure_mach = 0.05;
   // Peak-velocity margin for the sound speed (a passing cell moves the fluid faster locally).
   double velocity_margin = 2.0;
 };

@@ -47,7 +47,8 @@ nlohmann::json RunOptions::to_json() const {
             {"fluid_spring_floor_over_gs_r0", coupling.fluid_spring_floor_over_gs_r0},
             {"background_over_dp", coupling.background_over_dp},
             {"membrane_pressure", coupling.membrane_pressure_from_fluid ? "fluid" : "own"},
-            {"velocity_margin", coupling.velocity_margin}}}};
+            {"velocity_margin", coupling.velocity_margin},
+            {"pressure_mach", coupling.pressure_mach}}}};
 }
 
 nlohmann::json RunSummary::to_json() const {
@@ -70,6 +71,7 @@ nlohmann::json RunSummary::to_json() const {
           {"dt_s", dt_s},
           {"dt_limit", dt_limit},
           {"membrane_substeps", membrane_substeps},
+          {"implicit_viscosity_iterations", implicit_iterations},
           {"fluid_crossings", fluid_crossings},
           {"fluid_crossing_particles", fluid_crossing_particles},
           {"crossing_checks", crossing_checks},
@@ -334,10 +336,24 @@ RunSummary CellRun::run(double t_max_factor, RunObserver* observer, double progr
     const int n_sub = std::max(1, static_cast<int>(std::ceil(dt / dt_mem)));
     sum.membrane_substeps = std::max(sum.membrane_substeps, n_sub);
     sub.advance(sys.x_m, sys.v_m, f_hydro, dt, n_sub);
-    // (5) the fluid phases; then the membrane particles take the sub-stepped state.
+    // (5) the fluid phases; then the membrane particles take the sub-stepped state. With the
+    // cell's viscous term implicit, the solve starts from the sub-stepped membrane velocity and
+    // its change moves the vertices by dt Δv (Lie splitting: elastic and pressure forces, then viscous).
+    const bool implicit_membrane = sph::in_mask(sph::Phase::Membrane, fluid.settings().implicit_viscosity);
+    if (implicit_membrane)
+      for (std::size_t v = 0; v < nv; ++v) {
+        const std::size_t i = p.index_of_id[sys.vertex_id[v]];
+        p.vx[i] = sys.v_m[v].x(), p.vy[i] = sys.v_m[v].y(), p.vz[i] = sys.v_m[v].z();
+      }
     fluid.integrate(dt, sph::kFluidPhases);
+    sum.implicit_iterations = std::max(sum.implicit_iterations, fluid.implicit_solve().iterations);
     for (std::size_t v = 0; v < nv; ++v) {
       const std::size_t i = p.index_of_id[sys.vertex_id[v]];
+      if (implicit_membrane) {
+        const Vec3 v_new(p.vx[i], p.vy[i], p.vz[i]);
+        sys.x_m[v] += dt * (v_new - sys.v_m[v]);
+        sys.v_m[v] = v_new;
+      }
       p.x[i] = fluid.domain().wrap(0, sys.x_m[v].x());
       p.y[i] = sys.x_m[v].y();
       p.z[i] = sys.x_m[v].z();

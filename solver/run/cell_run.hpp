@@ -74,6 +74,7 @@ struct RunSummary {
   double dt_s = 0;           // last fluid step
   std::string dt_limit;      // criterion that set it most often
   int membrane_substeps = 0; // largest number of sub-steps per fluid step
+  int implicit_iterations = 0;  // most conjugate-gradient iterations of the cell's implicit viscous step
   // Wrong-side fluid particles (cytoplasm outside, plasma inside): the largest count at any fluid
   // step, and how many particles were on the wrong side at any step (crossing_tracker.hpp).
   std::size_t fluid_crossings = 0;

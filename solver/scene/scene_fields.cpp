@@ -96,6 +96,17 @@ std::vector<ChoiceField> make_choice_fields() {
                [](Scene& s, const std::string& v) {
                  s.fluid.wall_velocity = v == "quadratic" ? sph::WallVelocity::Quadratic : sph::WallVelocity::Linear;
                }});
+  f.push_back({"viscous-step",
+               "how the coupled run steps the viscous term (docs/model.md): implicit-cell (the cytoplasm and the "
+               "membrane by backward Euler, the plasma explicit, so the cytoplasm's viscosity does not set dt) or "
+               "explicit (dt ≤ 0.125 h²ρ/μ_in)",
+               {"implicit-cell", "explicit"},
+               [](const Scene& s) {
+                 return std::string(s.fluid.viscous_step == sph::ViscousStep::ImplicitCell ? "implicit-cell" : "explicit");
+               },
+               [](Scene& s, const std::string& v) {
+                 s.fluid.viscous_step = v == "explicit" ? sph::ViscousStep::Explicit : sph::ViscousStep::ImplicitCell;
+               }});
   return f;
 }
 

@@ -115,11 +115,13 @@ Domain funnel_domain(const Funnel& funnel, double h_m, double d_m) {
 }
 
 SphSettings funnel_settings(const Scene& scene, const Funnel& funnel, const Vec3& lattice_spacing_m,
-                            double u_estimate_m_per_s, double mu_max_pa_s) {
+                            double u_estimate_m_per_s, double mu_max_pa_s, double pressure_mach) {
   const double h = scene.fluid.h_over_d * scene.spacing_m();
   const double rho0 = scene.fluid.rho_kg_per_m3 * scene.fluid.density_scale;
   const double g = scene.dp_pa / (rho0 * funnel.length_m());  // ΔP = ρ g L with the scaled density
-  const double cs = choose_sound_speed(u_estimate_m_per_s, scene.dp_pa, rho0, scene.fluid.mach_max, h, mu_max_pa_s);
+  const double m = scene.fluid.mach_max;
+  const double cs = std::max(choose_sound_speed(u_estimate_m_per_s, scene.dp_pa, rho0, m, h, mu_max_pa_s),
+                             pressure_mach > 0 ? std::sqrt(scene.dp_pa / rho0) / pressure_mach : 0.0);
   SphSettings set = settings_for(h, rho0, cs, scene.dp_pa, g);
   set.lattice_spacing_m = lattice_spacing_m;
   set.wall_sdf = [funnel](const Vec3& r) { return funnel.sdf(r); };
@@ -145,7 +147,7 @@ FlowSetup make_funnel_flow(const Scene& scene) {
   s.thickness_m = funnel.thickness_m();
   s.u_estimate_m_per_s = funnel_peak_velocity_estimate(scene);
   s.solver = std::make_unique<FluidSolver>(funnel_domain(funnel, h, d), std::move(p),
-                                           funnel_settings(scene, funnel, seeded.spacing_m, s.u_estimate_m_per_s, mu));
+                                           funnel_settings(scene, funnel, seeded.spacing_m, s.u_estimate_m_per_s, mu, 0.0));
   s.particle_volume_m3 = seeded.particle_volume_m3;
   s.rho_physical_kg_per_m3 = scene.fluid.rho_kg_per_m3;
   s.density_scale = scene.fluid.density_scale;

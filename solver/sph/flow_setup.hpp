@@ -52,10 +52,11 @@ FlowSetup make_channel_flow(const ChannelSpec& spec);
 // fluid.density_scale with g = ΔP/(ρ_scaled L), so ΔP is the physical one.
 FlowSetup make_funnel_flow(const Scene& scene);
 // The funnel's periodic box and solver settings (shared with the coupled run, which adds
-// the cell's particles): sound speed from the velocity estimate and the largest viscosity.
+// the cell's particles): sound speed from the velocity estimate, the viscosity that bounds the
+// explicit step, and a pressure criterion √(ΔP/ρ)/pressure_mach when pressure_mach > 0.
 Domain funnel_domain(const Funnel& funnel, double h_m, double d_m);
 SphSettings funnel_settings(const Scene& scene, const Funnel& funnel, const Vec3& lattice_spacing_m,
-                            double u_estimate_m_per_s, double mu_max_pa_s);
+                            double u_estimate_m_per_s, double mu_max_pa_s, double pressure_mach);
 // Peak velocity estimate for the funnel: lubrication, the unit as rectangular ducts in
 // series (duct series per slice), peak = duct centre-line velocity at the tip.
 double funnel_peak_velocity_estimate(const Scene& scene);

@@ -9,6 +9,11 @@ enum class WallVelocity {
   Linear,     // v_w − (d_w/s̄)(ṽ − v_w): the profile continued linearly to the wall particle's depth
   Quadratic,  // v_w + u(−d_w), u(s) = α s + β s² fitted to the fluid seen (exact for Poiseuille)
 };
+// How the viscous term is stepped in the coupled run.
+enum class ViscousStep {
+  Explicit,      // every particle explicit: dt ≤ 0.125 h²ρ/μ_in, set by the cytoplasm
+  ImplicitCell,  // the cell's particles (cytoplasm, membrane) implicit (ImplicitViscosity), the plasma explicit
+};
 }  // namespace sph
 
 struct FluidParams {
@@ -19,6 +24,7 @@ struct FluidParams {
   double mach_max = 0.1;         // sound speed chosen so the peak Mach number stays below this
   double h_over_d = 1.3;         // smoothing length / particle spacing; kernel support is 2h
   sph::WallVelocity wall_velocity = sph::WallVelocity::Quadratic;  // the funnel walls' ghost velocity (docs/model.md)
+  sph::ViscousStep viscous_step = sph::ViscousStep::ImplicitCell;  // docs/model.md, Sound speed and step
 };
 
 }  // namespace pcrit

@@ -28,7 +28,8 @@ FluidSolver::FluidSolver(const Domain& domain, Particles particles, const SphSet
       p_(std::move(particles)),
       s_(settings),
       kernel_(settings.h_m),
-      nl_(domain, 2.0 * settings.h_m, settings.skin_over_h * settings.h_m) {
+      nl_(domain, 2.0 * settings.h_m, settings.skin_over_h * settings.h_m),
+      implicit_(settings.implicit_viscosity) {
   nl_.update(p_, true);
   wall_dist_.assign(p_.size(), 0.0);
   const Vec3 d = s_.lattice_spacing_m;
@@ -196,14 +197,17 @@ struct PairRates {
     double gx, gy, gz;  // kernel-corrected ∇ρ_i (Diffuse only)
   };
 
-  template <bool Diffuse>
+  const double* keep;  // Split: 1 for an explicit particle, 0 for an implicit one
+
+  // Split: the viscous term only between two explicit particles (the rest is ImplicitViscosity's).
+  template <bool Diffuse, bool Split>
   Out operator()(std::size_t i) const {
     constexpr std::int32_t kWall = static_cast<std::int32_t>(Phase::Wall);
     const std::int32_t ki = kind[i];
     const double xi = x[i], yi = y[i], zi = z[i];
     const double vxi = vx[i], vyi = vy[i], vzi = vz[i];
     const double rhoi = rho[i], pi_over = pover[i], mui = mu[i];
-    const double visc_i = 2.0 * visc_norm / rhoi;
+    const double visc_i = (Split ? keep[i] : 1.0) * 2.0 * visc_norm / rhoi;
     // A membrane particle may not see the walls (SphSettings::membrane_wall_pairs).
     const double wall_keep = skip_membrane_walls && ki == static_cast<std::int32_t>(Phase::Membrane) ? 0.0 : 1.0;
     const double gix = Diffuse ? grx[i] : 0.0, giy = Diffuse ? gry[i] : 0.0, giz = Diffuse ? grz[i] : 0.0;
@@ -225,7 +229,7 @@ struct PairRates {
       // Morris et al. (1997) viscosity, m_j 2μ_ij/(ρ_i ρ_j) = V_j 2μ_ij/ρ_i, with the harmonic mean
       // μ_ij = 2μ_iμ_j/(μ_i+μ_j) between phases; a wall takes the viscosity of the fluid it touches.
       const double muj = wall ? mui : mu[j];
-      const double fv = visc_i * vj * (2.0 * mui * muj / (mui + muj)) * F * r2 / (r2 + eta2);
+      const double fv = (Split ? keep[j] : 1.0) * visc_i * vj * (2.0 * mui * muj / (mui + muj)) * F * r2 / (r2 + eta2);
       axi += fp * rx + fv * (vxi - gvx[j]);
       ayi += fp * ry + fv * (vyi - gvy[j]);
       azi += fp * rz + fv * (vzi - gvz[j]);
@@ -295,7 +299,17 @@ void FluidSolver::compute_rates() {
                 domain_.inv_period(0), domain_.inv_period(1), domain_.inv_period(2),
                 kernel_.inv_h, -5.0 * kernel_.alpha * kernel_.inv_h * kernel_.inv_h,
                 0.01 * s_.h_m * s_.h_m,  // Morris et al. (1997): keeps 1/(r² + η²) finite
-                visc_norm_, s_.density_diffusion * s_.h_m * s_.sound_speed_m_per_s, !s_.membrane_wall_pairs};
+                visc_norm_, s_.density_diffusion * s_.h_m * s_.sound_speed_m_per_s, !s_.membrane_wall_pairs,
+                explicit_.data()};
+  const bool split = implicit_.phases() != 0;
+  if (split) {
+    explicit_.resize(n);
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i)
+      explicit_[i] = p_.phase[i] != Phase::Wall && in_mask(p_.phase[i], implicit_.phases()) ? 0.0 : 1.0;
+    pr_.keep = explicit_.data();
+    implicit_.assemble(p_, nl_, domain_, kernel_, {visc_norm_, pr_.eta2, !s_.membrane_wall_pairs});
+  }
   // The δ-SPH term of this evaluation uses ∇ρ from the previous one (the new one is written to a
   // second buffer, then swapped in): one pass over the pairs instead of two. ∇ρ is a smooth field
   // that changes by O(dt) between evaluations; a linear field stays exact (still zero diffusion)
@@ -308,7 +322,8 @@ void FluidSolver::compute_rates() {
       next_grx_[i] = next_gry_[i] = next_grz_[i] = 0.0;
       continue;
     }
-    const PairRates::Out o = diffuse ? pr_.operator()<true>(i) : pr_.operator()<false>(i);
+    const PairRates::Out o = split ? (diffuse ? pr_.operator()<true, true>(i) : pr_.operator()<false, true>(i))
+                                   : (diffuse ? pr_.operator()<true, false>(i) : pr_.operator()<false, false>(i));
     const double inv_mi = 1.0 / m[i];
     p_.ax[i] = o.ax + g.x() + p_.fx_ext[i] * inv_mi;
     p_.ay[i] = o.ay + g.y() + p_.fy_ext[i] * inv_mi;
@@ -321,15 +336,32 @@ void FluidSolver::compute_rates() {
 
 void FluidSolver::integrate(double dt, PhaseMask phases) {
   const std::size_t n = p_.size();
+  if (implicit_.phases() == 0) {
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+      const Phase ph = p_.phase[i];
+      if (ph == Phase::Wall) continue;
+      p_.rho_kg_per_m3[i] += dt * p_.drho_dt[i];
+      if (!in_mask(ph, phases)) continue;
+      p_.vx[i] += dt * p_.ax[i], p_.vy[i] += dt * p_.ay[i], p_.vz[i] += dt * p_.az[i];
+      p_.x[i] += dt * p_.vx[i], p_.y[i] += dt * p_.vy[i], p_.z[i] += dt * p_.vz[i];
+    }
+    return;
+  }
+  // Every force but the implicit viscous part, then the implicit solve, then the positions
+  // with the new velocities (symplectic Euler as above).
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     const Phase ph = p_.phase[i];
     if (ph == Phase::Wall) continue;
     p_.rho_kg_per_m3[i] += dt * p_.drho_dt[i];
-    if (!in_mask(ph, phases)) continue;
-    p_.vx[i] += dt * p_.ax[i], p_.vy[i] += dt * p_.ay[i], p_.vz[i] += dt * p_.az[i];
-    p_.x[i] += dt * p_.vx[i], p_.y[i] += dt * p_.vy[i], p_.z[i] += dt * p_.vz[i];
+    if (in_mask(ph, phases)) p_.vx[i] += dt * p_.ax[i], p_.vy[i] += dt * p_.ay[i], p_.vz[i] += dt * p_.az[i];
   }
+  implicit_stats_ = implicit_.solve(p_, dt);
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i)
+    if (p_.phase[i] != Phase::Wall && in_mask(p_.phase[i], phases))
+      p_.x[i] += dt * p_.vx[i], p_.y[i] += dt * p_.vy[i], p_.z[i] += dt * p_.vz[i];
 }
 
 void FluidSolver::step(double dt) {
@@ -376,6 +408,18 @@ double FluidSolver::max_viscosity_pa_s() const {
   return m;
 }
 
+double FluidSolver::explicit_pair_viscosity_pa_s() const {
+  const PhaseMask imp = implicit_.phases();
+  double all = 0, expl = 0;
+  for (std::size_t i = 0; i < p_.size(); ++i) {
+    if (p_.phase[i] == Phase::Wall) continue;
+    all = std::max(all, p_.mu_pa_s[i]);
+    if (!in_mask(p_.phase[i], imp)) expl = std::max(expl, p_.mu_pa_s[i]);
+  }
+  if (imp == 0) return all;
+  return expl > 0 ? 2.0 * expl * all / (expl + all) : 0.0;  // the harmonic mean grows with either
+}
+
 TimeStepLimits FluidSolver::time_step_limits() const {
   const double h = s_.h_m;
   TimeStepLimits l;
@@ -384,7 +428,11 @@ TimeStepLimits FluidSolver::time_step_limits() const {
   // taken at the lowest density, never above ρ0. A membrane particle at a fold fell to 0.44 ρ0;
   // with ρ0 here it then shook at 50 mm/s in place until the Mach guard, and with the lowest
   // density the same run blocks cleanly (docs/results.md).
-  l.viscous_s = 0.125 * h * h * std::min(s_.rho0_kg_per_m3, min_density_kg_per_m3()) / max_viscosity_pa_s();
+  // With implicit phases the bound holds for the explicit particles alone, whose stiffest pair is
+  // the harmonic mean of their viscosity with the largest (explicit_pair_viscosity_pa_s).
+  const double mu = explicit_pair_viscosity_pa_s();
+  l.viscous_s = mu > 0 ? 0.125 * h * h * std::min(s_.rho0_kg_per_m3, min_density_kg_per_m3()) / mu
+                       : std::numeric_limits<double>::infinity();
   const double a = std::max(max_accel_m_per_s2(), (body_factor_ * s_.body_accel_m_per_s2).norm());
   l.force_s = a > 0 ? 0.25 * std::sqrt(h / a) : std::numeric_limits<double>::infinity();
   return l;

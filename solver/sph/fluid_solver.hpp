@@ -18,6 +18,7 @@
 
 #include "solver/sph/domain.hpp"
 #include "solver/sph/fluid_params.hpp"
+#include "solver/sph/implicit_viscosity.hpp"
 #include "solver/sph/kernel.hpp"
 #include "solver/sph/neighbour_list.hpp"
 #include "solver/sph/particles.hpp"
@@ -66,6 +67,9 @@ struct SphSettings {
   // without a compressibility of its own (which acts as a spurious surface tension when
   // the sheet stretches).
   bool membrane_pressure_from_fluid = false;
+  // Phases whose viscous term is stepped implicitly (ImplicitViscosity); 0: all explicit. The
+  // viscous step limit then holds only for the explicit particles and their pairs.
+  PhaseMask implicit_viscosity = 0;
 };
 
 struct TimeStepLimits {
@@ -108,7 +112,12 @@ class FluidSolver {
   // (4) a and dρ/dt of every non-wall particle.
   void compute_rates();
   // (5) Advances the particles of `phases` (never walls); density of all non-wall particles.
+  //     With implicit phases (SphSettings::implicit_viscosity) the implicit particles' velocities
+  //     are solved for after every other force: those of `phases` from v + dt a, the others (the
+  //     membrane, moved by the coupled run) from the velocity the caller left in the arrays.
   void integrate(double dt_s, PhaseMask phases = kFluidPhases);
+  // The last implicit solve (iterations 0 when none ran).
+  const ImplicitSolveStats& implicit_solve() const { return implicit_stats_; }
   // (1)–(5) for the fluid phases; returns dt used.
   void step(double dt_s);
 
@@ -116,6 +125,8 @@ class FluidSolver {
   double max_speed_m_per_s() const;
   double max_accel_m_per_s2() const;
   double max_viscosity_pa_s() const;
+  // The largest pair viscosity an explicit particle sees (the viscous step limit's μ).
+  double explicit_pair_viscosity_pa_s() const;
   double min_density_kg_per_m3() const;  // over non-wall particles
   // Σ m v over non-wall particles [kg m/s].
   Vec3 momentum() const;
@@ -137,6 +148,9 @@ class FluidSolver {
   std::vector<double> next_grx_, next_gry_, next_grz_;
   std::vector<double> wall_dist_;  // |sdf|: depth of walls (fixed), distance of fluid (per step)
   bool wall_depth_valid_ = false;  // wall entries of wall_dist_ match the current particle order
+  std::vector<double> explicit_;   // 1 for a particle whose viscous term is explicit (walls too), 0 if implicit
+  ImplicitViscosity implicit_;
+  ImplicitSolveStats implicit_stats_;
 };
 
 }  // namespace pcrit::sph
