@@ -117,9 +117,12 @@ std::unique_ptr<CellInFunnel> build_cell_in_funnel(const Scene& scene, const Cou
   sys->u_estimate_m_per_s = o.velocity_margin * sph::funnel_peak_velocity_estimate(scene);
   // With the cell's viscous term implicit, the step and the sound speed answer only to the
   // stiffest pair an explicit (plasma) particle has: plasma with cytoplasm across the membrane.
-  const bool implicit_cell = scene.fluid.viscous_step == sph::ViscousStep::ImplicitCell;
+  // A cytoplasm no more viscous than the plasma leaves that pair no stiffer than the plasma's own:
+  // then the solve would lift nothing, and every particle stays explicit.
   const double mu_max = std::max({mu_in, mu_out, mu_membrane});
-  const double mu_step = implicit_cell ? 2.0 * mu_out * mu_max / (mu_out + mu_max) : mu_max;
+  const double mu_pair = 2.0 * mu_out * mu_max / (mu_out + mu_max);
+  const bool implicit_cell = scene.fluid.viscous_step == sph::ViscousStep::ImplicitCell && mu_pair < mu_max;
+  const double mu_step = implicit_cell ? mu_pair : mu_max;
   sph::SphSettings settings = sph::funnel_settings(scene, funnel, seeded.spacing_m, sys->u_estimate_m_per_s, mu_step,
                                                    std::min(scene.fluid.mach_max, o.pressure_mach));
   if (implicit_cell) settings.implicit_viscosity = sph::phase_bit(sph::Phase::Cytoplasm) | sph::phase_bit(sph::Phase::Membrane);

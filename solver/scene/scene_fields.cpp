@@ -98,8 +98,8 @@ std::vector<ChoiceField> make_choice_fields() {
                }});
   f.push_back({"viscous-step",
                "how the coupled run steps the viscous term (docs/model.md): implicit-cell (the cytoplasm and the "
-               "membrane by backward Euler, the plasma explicit, so the cytoplasm's viscosity does not set dt) or "
-               "explicit (dt ≤ 0.125 h²ρ/μ_in)",
+               "membrane by backward Euler, the plasma explicit, so the cytoplasm's viscosity does not set dt; "
+               "explicit when μ_in ≤ μ_out, where it would lift nothing) or explicit (dt ≤ 0.125 h²ρ/μ_in)",
                {"implicit-cell", "explicit"},
                [](const Scene& s) {
                  return std::string(s.fluid.viscous_step == sph::ViscousStep::ImplicitCell ? "implicit-cell" : "explicit");

@@ -12,7 +12,8 @@ enum class WallVelocity {
 // How the viscous term is stepped in the coupled run.
 enum class ViscousStep {
   Explicit,      // every particle explicit: dt ≤ 0.125 h²ρ/μ_in, set by the cytoplasm
-  ImplicitCell,  // the cell's particles (cytoplasm, membrane) implicit (ImplicitViscosity), the plasma explicit
+  ImplicitCell,  // the cell's particles (cytoplasm, membrane) implicit (ImplicitViscosity), the plasma
+                 // explicit; all explicit when μ_in ≤ μ_out, where the solve would lift no limit
 };
 }  // namespace sph
 

@@ -198,16 +198,19 @@ struct PairRates {
   };
 
   const double* keep;  // Split: 1 for an explicit particle, 0 for an implicit one
+  double* coef;        // Split: a_ij of every list entry, the implicit solve's coefficients
 
-  // Split: the viscous term only between two explicit particles (the rest is ImplicitViscosity's).
-  template <bool Diffuse, bool Split>
+  // Split: the viscous term only between two explicit particles (the rest is ImplicitViscosity's);
+  // Store: also write the pair coefficients of i (an implicit particle) for the implicit solve.
+  template <bool Diffuse, bool Split, bool Store = false>
   Out operator()(std::size_t i) const {
     constexpr std::int32_t kWall = static_cast<std::int32_t>(Phase::Wall);
     const std::int32_t ki = kind[i];
     const double xi = x[i], yi = y[i], zi = z[i];
     const double vxi = vx[i], vyi = vy[i], vzi = vz[i];
     const double rhoi = rho[i], pi_over = pover[i], mui = mu[i];
-    const double visc_i = (Split ? keep[i] : 1.0) * 2.0 * visc_norm / rhoi;
+    const double visc_i = 2.0 * visc_norm / rhoi;
+    const double keep_i = Split ? keep[i] : 1.0;
     // A membrane particle may not see the walls (SphSettings::membrane_wall_pairs).
     const double wall_keep = skip_membrane_walls && ki == static_cast<std::int32_t>(Phase::Membrane) ? 0.0 : 1.0;
     const double gix = Diffuse ? grx[i] : 0.0, giy = Diffuse ? gry[i] : 0.0, giz = Diffuse ? grz[i] : 0.0;
@@ -229,7 +232,9 @@ struct PairRates {
       // Morris et al. (1997) viscosity, m_j 2μ_ij/(ρ_i ρ_j) = V_j 2μ_ij/ρ_i, with the harmonic mean
       // μ_ij = 2μ_iμ_j/(μ_i+μ_j) between phases; a wall takes the viscosity of the fluid it touches.
       const double muj = wall ? mui : mu[j];
-      const double fv = (Split ? keep[j] : 1.0) * visc_i * vj * (2.0 * mui * muj / (mui + muj)) * F * r2 / (r2 + eta2);
+      const double pair = visc_i * vj * (2.0 * mui * muj / (mui + muj)) * F * r2 / (r2 + eta2);
+      const double fv = Split ? keep_i * keep[j] * pair : pair;
+      if constexpr (Store) coef[k] = -pair;
       axi += fp * rx + fv * (vxi - gvx[j]);
       ayi += fp * ry + fv * (vyi - gvy[j]);
       azi += fp * rz + fv * (vzi - gvz[j]);
@@ -300,15 +305,16 @@ void FluidSolver::compute_rates() {
                 kernel_.inv_h, -5.0 * kernel_.alpha * kernel_.inv_h * kernel_.inv_h,
                 0.01 * s_.h_m * s_.h_m,  // Morris et al. (1997): keeps 1/(r² + η²) finite
                 visc_norm_, s_.density_diffusion * s_.h_m * s_.sound_speed_m_per_s, !s_.membrane_wall_pairs,
-                explicit_.data()};
+                explicit_.data(), nullptr};
   const bool split = implicit_.phases() != 0;
   if (split) {
     explicit_.resize(n);
 #pragma omp parallel for schedule(static)
     for (std::size_t i = 0; i < n; ++i)
       explicit_[i] = p_.phase[i] != Phase::Wall && in_mask(p_.phase[i], implicit_.phases()) ? 0.0 : 1.0;
+    pair_coef_.resize(nl_.neighbours().size());
     pr_.keep = explicit_.data();
-    implicit_.assemble(p_, nl_, domain_, kernel_, {visc_norm_, pr_.eta2, !s_.membrane_wall_pairs});
+    pr_.coef = pair_coef_.data();
   }
   // The δ-SPH term of this evaluation uses ∇ρ from the previous one (the new one is written to a
   // second buffer, then swapped in): one pass over the pairs instead of two. ∇ρ is a smooth field
@@ -322,8 +328,13 @@ void FluidSolver::compute_rates() {
       next_grx_[i] = next_gry_[i] = next_grz_[i] = 0.0;
       continue;
     }
-    const PairRates::Out o = split ? (diffuse ? pr_.operator()<true, true>(i) : pr_.operator()<false, true>(i))
-                                   : (diffuse ? pr_.operator()<true, false>(i) : pr_.operator()<false, false>(i));
+    PairRates::Out o;
+    if (!split)
+      o = diffuse ? pr_.operator()<true, false>(i) : pr_.operator()<false, false>(i);
+    else if (explicit_[i] > 0)
+      o = diffuse ? pr_.operator()<true, true>(i) : pr_.operator()<false, true>(i);
+    else
+      o = diffuse ? pr_.operator()<true, true, true>(i) : pr_.operator()<false, true, true>(i);
     const double inv_mi = 1.0 / m[i];
     p_.ax[i] = o.ax + g.x() + p_.fx_ext[i] * inv_mi;
     p_.ay[i] = o.ay + g.y() + p_.fy_ext[i] * inv_mi;
@@ -332,6 +343,7 @@ void FluidSolver::compute_rates() {
     next_grx_[i] = o.gx, next_gry_[i] = o.gy, next_grz_[i] = o.gz;
   }
   p_.grad_rho_x.swap(next_grx_), p_.grad_rho_y.swap(next_gry_), p_.grad_rho_z.swap(next_grz_);
+  if (split) implicit_.assemble(p_, nl_, pair_coef_);
 }
 
 void FluidSolver::integrate(double dt, PhaseMask phases) {

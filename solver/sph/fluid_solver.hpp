@@ -149,6 +149,7 @@ class FluidSolver {
   std::vector<double> wall_dist_;  // |sdf|: depth of walls (fixed), distance of fluid (per step)
   bool wall_depth_valid_ = false;  // wall entries of wall_dist_ match the current particle order
   std::vector<double> explicit_;   // 1 for a particle whose viscous term is explicit (walls too), 0 if implicit
+  std::vector<double> pair_coef_;  // viscous coefficient a_ij of every neighbour-list entry (implicit phases only)
   ImplicitViscosity implicit_;
   ImplicitSolveStats implicit_stats_;
 };

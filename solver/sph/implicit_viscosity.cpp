@@ -10,8 +10,7 @@
 
 namespace pcrit::sph {
 
-void ImplicitViscosity::assemble(const Particles& p, const NeighbourList& nl, const Domain& domain,
-                                 const WendlandC2& kernel, const ViscousPairTerms& terms) {
+void ImplicitViscosity::assemble(const Particles& p, const NeighbourList& nl, const std::vector<double>& pair_coef) {
   const std::size_t n = p.size();
   row_of_.assign(n, -1);
   row_.clear();
@@ -23,45 +22,43 @@ void ImplicitViscosity::assemble(const Particles& p, const NeighbourList& nl, co
   const std::size_t nr = row_.size();
   const auto& off = nl.offsets();
   const auto& nb = nl.neighbours();
-  // Two passes over the rows' lists, both parallel: count the implicit and the fixed neighbours
-  // of each row, then fill the coefficients in place.
-  off_.assign(nr + 1, 0), fixed_off_.assign(nr + 1, 0), sum_.assign(nr, 0.0);
+  // Two passes over the rows' lists, both parallel and branch-free (the two kinds of neighbour
+  // come in no order): count each row's implicit and fixed neighbours, then copy the coefficients,
+  // each entry written to both arrays and kept in one. Every row has one slot of slack after its
+  // kept entries, where the entries not kept land. Pairs beyond 2h have a_ij = 0 and are left out.
+  off_.assign(nr + 1, 0), end_.assign(nr, 0), fixed_off_.assign(nr + 1, 0), fixed_end_.assign(nr, 0);
+  sum_.assign(nr, 0.0);
 #pragma omp parallel for schedule(static)
   for (std::size_t r = 0; r < nr; ++r) {
     const std::size_t i = row_[r];
-    std::uint32_t implicit = 0;
-    for (std::uint32_t k = off[i]; k < off[i + 1]; ++k) implicit += row_of_[nb[k]] >= 0;
-    off_[r + 1] = implicit;
-    fixed_off_[r + 1] = off[i + 1] - off[i] - implicit;
+    std::uint32_t implicit = 0, fixed = 0;
+    for (std::uint32_t k = off[i]; k < off[i + 1]; ++k) {
+      const std::uint32_t in_range = pair_coef[k] != 0.0, is_row = row_of_[nb[k]] >= 0;
+      implicit += in_range & is_row;
+      fixed += in_range & (1u - is_row);
+    }
+    off_[r + 1] = implicit + 1;
+    fixed_off_[r + 1] = fixed + 1;
   }
   for (std::size_t r = 0; r < nr; ++r) off_[r + 1] += off_[r], fixed_off_[r + 1] += fixed_off_[r];
   col_.resize(off_[nr]), coef_.resize(off_[nr]), fixed_idx_.resize(fixed_off_[nr]), fixed_coef_.resize(fixed_off_[nr]);
-#pragma omp parallel for schedule(dynamic, 64)
+#pragma omp parallel for schedule(static)
   for (std::size_t r = 0; r < nr; ++r) {
     const std::size_t i = row_[r];
-    const double rhoi = p.rho_kg_per_m3[i], mui = p.mu_pa_s[i];
-    const bool skip_walls = terms.skip_membrane_walls && p.phase[i] == Phase::Membrane;
     std::uint32_t e = off_[r], f = fixed_off_[r];
     double sum = 0;
     for (std::uint32_t k = off[i]; k < off[i + 1]; ++k) {
+      const double a = pair_coef[k];
       const std::uint32_t j = nb[k];
-      const bool wall = p.phase[j] == Phase::Wall;
-      const double rx = domain.min_image(0, p.x[i] - p.x[j]), ry = domain.min_image(1, p.y[i] - p.y[j]),
-                   rz = domain.min_image(2, p.z[i] - p.z[j]);
-      const double r2 = rx * rx + ry * ry + rz * rz;
-      const double F = wall && skip_walls ? 0.0 : kernel.grad_over_r(std::sqrt(r2));  // zero beyond 2h
-      const double muj = wall ? mui : p.mu_pa_s[j];
-      const double a = -2.0 * terms.visc_norm / rhoi * (p.mass_kg[j] / p.rho_kg_per_m3[j]) *
-                       (2.0 * mui * muj / (mui + muj)) * F * r2 / (r2 + terms.eta2_m2);
+      const std::int32_t rj = row_of_[j];
+      const std::uint32_t in_range = a != 0.0, is_row = rj >= 0;
       sum += a;
-      if (row_of_[j] >= 0) {
-        col_[e] = static_cast<std::uint32_t>(row_of_[j]);
-        coef_[e++] = a;
-      } else {
-        fixed_idx_[f] = j;
-        fixed_coef_[f++] = a;
-      }
+      col_[e] = static_cast<std::uint32_t>(rj), coef_[e] = a;
+      fixed_idx_[f] = j, fixed_coef_[f] = a;
+      e += in_range & is_row;
+      f += in_range & (1u - is_row);
     }
+    end_[r] = e, fixed_end_[r] = f;
     sum_[r] = sum;
   }
 }
@@ -81,11 +78,11 @@ ImplicitSolveStats ImplicitViscosity::solve(Particles& p, double dt) const {
   for (std::size_t k = 0; k < nr; ++k) {
     const std::size_t i = row_[k];
     V3 f{0, 0, 0}, g{0, 0, 0};
-    for (std::uint32_t e = fixed_off_[k]; e < fixed_off_[k + 1]; ++e) {
+    for (std::uint32_t e = fixed_off_[k]; e < fixed_end_[k]; ++e) {
       const std::uint32_t j = fixed_idx_[e];
       f[0] += fixed_coef_[e] * gx[j], f[1] += fixed_coef_[e] * gy[j], f[2] += fixed_coef_[e] * gz[j];
     }
-    for (std::uint32_t e = off_[k]; e < off_[k + 1]; ++e) {
+    for (std::uint32_t e = off_[k]; e < end_[k]; ++e) {
       const std::uint32_t j = row_[col_[e]];
       g[0] += coef_[e] * gx[j], g[1] += coef_[e] * gy[j], g[2] += coef_[e] * gz[j];
     }
@@ -98,17 +95,17 @@ ImplicitSolveStats ImplicitViscosity::solve(Particles& p, double dt) const {
 #pragma omp parallel for schedule(static)
     for (std::size_t k = 0; k < nr; ++k) {
       V3 s{0, 0, 0};
-      for (std::uint32_t e = off_[k]; e < off_[k + 1]; ++e) {
+      for (std::uint32_t e = off_[k]; e < end_[k]; ++e) {
         const V3& uj = u[col_[e]];
         s[0] += coef_[e] * uj[0], s[1] += coef_[e] * uj[1], s[2] += coef_[e] * uj[2];
       }
       for (int c = 0; c < 3; ++c) out[k][c] = diag[k] * u[k][c] - dt * s[c];
     }
   };
-  // Mass-weighted sums of the three components.
+  // Mass-weighted sums of the three components; serial, so the result does not depend on the
+  // thread count (the rows are the cell's particles, a few thousand).
   auto dot = [&](const std::vector<V3>& u, const std::vector<V3>& w) {
     double s0 = 0, s1 = 0, s2 = 0;
-#pragma omp parallel for schedule(static) reduction(+ : s0, s1, s2)
     for (std::size_t k = 0; k < nr; ++k) s0 += m[k] * u[k][0] * w[k][0], s1 += m[k] * u[k][1] * w[k][1], s2 += m[k] * u[k][2] * w[k][2];
     return V3{s0, s1, s2};
   };
@@ -163,7 +160,7 @@ ImplicitSolveStats ImplicitViscosity::solve(Particles& p, double dt) const {
   // The reaction on the explicit non-wall neighbours, m_j a_ji = m_i a_ij: serial, as rows share
   // neighbours.
   for (std::size_t k = 0; k < nr; ++k) {
-    for (std::uint32_t e = fixed_off_[k]; e < fixed_off_[k + 1]; ++e) {
+    for (std::uint32_t e = fixed_off_[k]; e < fixed_end_[k]; ++e) {
       const std::uint32_t j = fixed_idx_[e];
       if (p.phase[j] == Phase::Wall) continue;
       const double w = dt * fixed_coef_[e] * m[k] / p.mass_kg[j];

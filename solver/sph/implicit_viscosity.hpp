@@ -9,8 +9,8 @@
 // For an implicit particle i (V_j the neighbour's new velocity if it is implicit, its ghost or
 // old velocity gv_j if not):
 //     v_i' = v_i* + dt Σ_j a_ij (V_j − v_i'),   a_ij = 2 k_L μ_ij m_j |F_ij| r²/((r² + η²) ρ_i ρ_j),
-// the same pair coefficient as the explicit loop (FluidSolver::compute_rates). m_i a_ij is
-// symmetric, so the system is symmetric positive definite in the mass-weighted inner product;
+// the explicit term's pair coefficient, computed in the same loop (FluidSolver::compute_rates).
+// m_i a_ij is symmetric, so the system is symmetric positive definite in the mass-weighted inner product;
 // it is solved by conjugate gradients with the diagonal as preconditioner, the three velocity
 // components side by side. An explicit particle next to the cell then takes the pair's reaction
 // with the cell's new velocity, dt a_ij (v_j' − v_i), so every pair force is antisymmetric and
@@ -19,18 +19,10 @@
 #include <cstdint>
 #include <vector>
 
-#include "solver/sph/domain.hpp"
-#include "solver/sph/kernel.hpp"
 #include "solver/sph/neighbour_list.hpp"
 #include "solver/sph/particles.hpp"
 
 namespace pcrit::sph {
-
-struct ViscousPairTerms {
-  double visc_norm = 1.0;     // k_L, the lattice normalisation of the operator
-  double eta2_m2 = 0.0;       // η² of 1/(r² + η²)
-  bool skip_membrane_walls = false;  // SphSettings::membrane_wall_pairs == false
-};
 
 struct ImplicitSolveStats {
   int iterations = 0;
@@ -44,10 +36,9 @@ class ImplicitViscosity {
 
   PhaseMask phases() const { return phases_; }
 
-  // Pair coefficients a_ij of every implicit particle at the current state (positions, densities,
-  // viscosities; the list as built). Called with the rates, before the velocities change.
-  void assemble(const Particles& p, const NeighbourList& nl, const Domain& domain, const WendlandC2& kernel,
-                const ViscousPairTerms& terms);
+  // The implicit particles' rows from the pair coefficients a_ij of every neighbour-list entry, as
+  // the rate evaluation computed them (FluidSolver::compute_rates), before the velocities change.
+  void assemble(const Particles& p, const NeighbourList& nl, const std::vector<double>& pair_coef);
 
   // On entry p.v holds v* (the velocity after every other force) and p.gv the velocities the
   // viscous term sees at the start of the step (FluidSolver::extrapolate_walls). Solves for the
@@ -55,18 +46,15 @@ class ImplicitViscosity {
   // Throws NumericalError when the solver does not converge.
   ImplicitSolveStats solve(Particles& p, double dt_s) const;
 
-  std::size_t rows() const { return row_.size(); }
-  std::size_t interface_pairs() const { return fixed_idx_.size(); }
-
  private:
   PhaseMask phases_;
   double tol_;
   int max_it_;
   std::vector<std::uint32_t> row_;            // particle index of each implicit row
-  std::vector<std::uint32_t> off_;            // CSR over rows: implicit neighbours
+  std::vector<std::uint32_t> off_, end_;      // CSR over rows: implicit neighbours in [off_, end_)
   std::vector<std::uint32_t> col_;            // their row numbers
   std::vector<double> coef_;                  // a_ij
-  std::vector<std::uint32_t> fixed_off_;      // CSR over rows: neighbours held fixed (walls, explicit)
+  std::vector<std::uint32_t> fixed_off_, fixed_end_;  // CSR over rows: neighbours held fixed (walls, explicit)
   std::vector<std::uint32_t> fixed_idx_;      // their particle index
   std::vector<double> fixed_coef_;            // a_ij
   std::vector<double> sum_;                   // Σ_j a_ij over all neighbours of a row

@@ -47,7 +47,9 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"too_thin_for_cell_file", "", "t-um = 2.0\n", "--t-um"},
         BadInput{"bad_choice", "--bending-reference curved", "", "--bending-reference"},
         BadInput{"zero_pressure", "--dp-pa 0", "", "--dp-pa"},
-        BadInput{"bad_wall_velocity", "--wall-velocity cubic", "", "--wall-velocity"}),
+        BadInput{"bad_wall_velocity", "--wall-velocity cubic", "", "--wall-velocity"},
+        BadInput{"bad_viscous_step", "--viscous-step implicit", "", "--viscous-step"},
+        BadInput{"bad_viscous_step_file", "", "viscous-step = \"semi\"\n", "viscous-step"}),
     [](const auto& info) { return info.param.name; });
 
 TEST(GeometryCli, RangeIsInTheMessage) {

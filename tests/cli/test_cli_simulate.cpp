@@ -37,7 +37,8 @@ TEST(SimulateCli, MachGuardExitsThree) {
 TEST(SimulateCli, BadRunOptionsExitTwo) {
   for (const std::string bad : {" --t-max-s -1", " --substep-safety 2", " --vtk-every -3", " --wall-range-over-d 0",
                                  " --membrane-wall-contact glue", " --barrier-range-over-d 0.9",
-                                 " --block-probe-um 2", " --block-probe-um -0.1"}) {
+                                 " --block-probe-um 2", " --block-probe-um -0.1", " --pressure-mach 0.5",
+                                 " --pressure-mach 0"}) {
     const CliResult r = run_pcrit("simulate" + kCoarse + bad);
     EXPECT_EQ(r.exit_code, 2) << bad << ": " << r.output;
     EXPECT_NE(r.output.find(bad.substr(1, bad.find(' ', 1) - 1)), std::string::npos) << r.output;
