@@ -198,7 +198,7 @@ struct PairRates {
   };
 
   const double* keep;  // Split: 1 for an explicit particle, 0 for an implicit one
-  double* coef;        // Split: a_ij of every list entry, the implicit solve's coefficients
+  double* coef;        // Store: a_ij of i's list entries, the implicit solve's coefficients
 
   // Split: the viscous term only between two explicit particles (the rest is ImplicitViscosity's);
   // Store: also write the pair coefficients of i (an implicit particle) for the implicit solve.
@@ -348,27 +348,19 @@ void FluidSolver::compute_rates() {
 
 void FluidSolver::integrate(double dt, PhaseMask phases) {
   const std::size_t n = p_.size();
-  if (implicit_.phases() == 0) {
-#pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < n; ++i) {
-      const Phase ph = p_.phase[i];
-      if (ph == Phase::Wall) continue;
-      p_.rho_kg_per_m3[i] += dt * p_.drho_dt[i];
-      if (!in_mask(ph, phases)) continue;
-      p_.vx[i] += dt * p_.ax[i], p_.vy[i] += dt * p_.ay[i], p_.vz[i] += dt * p_.az[i];
-      p_.x[i] += dt * p_.vx[i], p_.y[i] += dt * p_.vy[i], p_.z[i] += dt * p_.vz[i];
-    }
-    return;
-  }
-  // Every force but the implicit viscous part, then the implicit solve, then the positions
-  // with the new velocities (symplectic Euler as above).
+  // With implicit phases: every force but the implicit viscous part, then the implicit solve, then
+  // the positions with the new velocities (symplectic Euler either way).
+  const bool implicit = implicit_.phases() != 0;
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     const Phase ph = p_.phase[i];
     if (ph == Phase::Wall) continue;
     p_.rho_kg_per_m3[i] += dt * p_.drho_dt[i];
-    if (in_mask(ph, phases)) p_.vx[i] += dt * p_.ax[i], p_.vy[i] += dt * p_.ay[i], p_.vz[i] += dt * p_.az[i];
+    if (!in_mask(ph, phases)) continue;
+    p_.vx[i] += dt * p_.ax[i], p_.vy[i] += dt * p_.ay[i], p_.vz[i] += dt * p_.az[i];
+    if (!implicit) p_.x[i] += dt * p_.vx[i], p_.y[i] += dt * p_.vy[i], p_.z[i] += dt * p_.vz[i];
   }
+  if (!implicit) return;
   implicit_stats_ = implicit_.solve(p_, dt);
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i)
