@@ -66,8 +66,8 @@ struct CouplingOptions {
   // Mach number of the pressure criterion of the sound speed, c ≥ √(ΔP/ρ)/Ma_p (the density
   // varies by ≈ Ma_p² under ΔP); the scene's mach-max when that is lower. Why below the 0.1 of
   // Morris et al.: at Ma_p = 0.1 the cell drifts through the chamber 10 % slower than at higher c,
-  // at 0.05 within 1 % (docs/results.md, "Sound speed of the coupled run"). Bounds the step only
-  // once the viscous limit is lifted (ViscousStep::ImplicitCell); the explicit scheme's c is higher.
+  // at 0.05 within 0.5 % (docs/results.md, "Sound speed of the coupled run"). Where the viscous
+  // balance asks a higher c (the explicit step on the default scene at d ≤ 0.2 R0) it costs nothing.
   double pressure_mach = 0.05;
   // Peak-velocity margin for the sound speed (a passing cell moves the fluid faster locally).
   double velocity_margin = 2.0;

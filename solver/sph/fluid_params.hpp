@@ -25,7 +25,7 @@ struct FluidParams {
   double mach_max = 0.1;         // sound speed chosen so the peak Mach number stays below this
   double h_over_d = 1.3;         // smoothing length / particle spacing; kernel support is 2h
   sph::WallVelocity wall_velocity = sph::WallVelocity::Quadratic;  // the funnel walls' ghost velocity (docs/model.md)
-  sph::ViscousStep viscous_step = sph::ViscousStep::ImplicitCell;  // docs/model.md, Sound speed and step
+  sph::ViscousStep viscous_step = sph::ViscousStep::ImplicitCell;  // docs/model.md, "Implicit viscosity in the cell"
 };
 
 }  // namespace pcrit

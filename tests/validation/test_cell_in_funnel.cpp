@@ -31,10 +31,11 @@ Scene coarse_scene(double dp_pa) {
   return s;
 }
 
-// The suite's runs take the sound speed at Morris et al.'s pressure criterion Ma_p = 0.1, half the
-// default's: these tests check linearity, blocking, passage and scaling, which hold at either, at
-// half the steps where that criterion sets c. (At Ma_p = 0.05 the 92-vertex cell of
-// AHighPressurePassesThePaperPore tears at the tip: edge 3.0 × its rest length, guard membrane_stretch.)
+// The suite's runs take the sound speed at Morris et al.'s pressure criterion Ma_p = 0.1, not the
+// default 0.05: half the steps where that criterion sets c, for tests of linearity, blocking,
+// passage and scaling at a coarse d. At 0.05 the 92-vertex cell of AHighPressurePassesThePaperPore
+// tears at the tip (an edge at 3.0 × its rest length, guard membrane_stretch): at d = 0.3 R0 the
+// sound speed moves a coarse passage (docs/results.md, "Sound speed of the coupled run").
 RunOptions coarse_options() {
   RunOptions o;
   o.coupling.pressure_mach = 0.1;
