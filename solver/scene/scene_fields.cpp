@@ -1,6 +1,7 @@
 #include "solver/scene/scene_fields.hpp"
 
 #include <cmath>
+#include <utility>
 
 #include "solver/common/errors.hpp"
 #include "solver/common/format.hpp"
@@ -76,38 +77,44 @@ std::vector<NumericField> make_numeric_fields() {
   return f;
 }
 
+// A key whose values name the alternatives of an enum; `ref` reaches the enum in a scene, const or not.
+template <typename E, typename Ref>
+ChoiceField choice(std::string key, std::string help, std::vector<std::pair<std::string, E>> names, Ref ref) {
+  std::vector<std::string> allowed;
+  for (const auto& n : names) allowed.push_back(n.first);
+  return {std::move(key), std::move(help), std::move(allowed),
+          [names, ref](const Scene& s) {
+            for (const auto& [name, value] : names)
+              if (ref(s) == value) return name;
+            return names.front().first;
+          },
+          [names, ref](Scene& s, const std::string& v) {  // v is one of `allowed` (the caller checks)
+            for (const auto& [name, value] : names)
+              if (name == v) ref(s) = value;
+          }};
+}
+
 std::vector<ChoiceField> make_choice_fields() {
-  std::vector<ChoiceField> f;
-  f.push_back({"bending-reference",
-               "reference angle of the bending energy (3): flat (paper, zero spontaneous curvature) or initial "
-               "(undeformed shape stress-free)",
-               {"flat", "initial"},
-               [](const Scene& s) { return std::string(s.membrane.bending_reference == BendingReference::Flat ? "flat" : "initial"); },
-               [](Scene& s, const std::string& v) {
-                 s.membrane.bending_reference = v == "flat" ? BendingReference::Flat : BendingReference::Initial;
-               }});
-  f.push_back({"wall-velocity",
-               "ghost velocity of the wall particles (no slip, docs/model.md): linear (the velocity profile continued "
-               "linearly into the wall) or quadratic (a fitted α s + β s² continued, exact for Poiseuille flow)",
-               {"linear", "quadratic"},
-               [](const Scene& s) {
-                 return std::string(s.fluid.wall_velocity == sph::WallVelocity::Quadratic ? "quadratic" : "linear");
-               },
-               [](Scene& s, const std::string& v) {
-                 s.fluid.wall_velocity = v == "quadratic" ? sph::WallVelocity::Quadratic : sph::WallVelocity::Linear;
-               }});
-  f.push_back({"viscous-step",
-               "how the coupled run steps the viscous term (docs/model.md): implicit-cell (the cytoplasm and the "
-               "membrane by backward Euler, the plasma explicit, so the cytoplasm's viscosity does not set dt; "
-               "explicit when μ_in ≤ μ_out, where it would lift nothing) or explicit (dt ≤ 0.125 h²ρ/μ_in)",
-               {"implicit-cell", "explicit"},
-               [](const Scene& s) {
-                 return std::string(s.fluid.viscous_step == sph::ViscousStep::ImplicitCell ? "implicit-cell" : "explicit");
-               },
-               [](Scene& s, const std::string& v) {
-                 s.fluid.viscous_step = v == "explicit" ? sph::ViscousStep::Explicit : sph::ViscousStep::ImplicitCell;
-               }});
-  return f;
+  return {
+      choice<BendingReference>("bending-reference",
+                               "reference angle of the bending energy (3): flat (paper, zero spontaneous curvature) "
+                               "or initial (undeformed shape stress-free)",
+                               {{"flat", BendingReference::Flat}, {"initial", BendingReference::Initial}},
+                               [](auto& s) -> auto& { return s.membrane.bending_reference; }),
+      choice<sph::WallVelocity>("wall-velocity",
+                                "ghost velocity of the wall particles (no slip, docs/model.md): linear (the velocity "
+                                "profile continued linearly into the wall) or quadratic (a fitted α s + β s² "
+                                "continued, exact for Poiseuille flow)",
+                                {{"linear", sph::WallVelocity::Linear}, {"quadratic", sph::WallVelocity::Quadratic}},
+                                [](auto& s) -> auto& { return s.fluid.wall_velocity; }),
+      choice<sph::ViscousStep>("viscous-step",
+                               "how the coupled run steps the viscous term (docs/model.md): implicit-cell (the "
+                               "cytoplasm and the membrane by backward Euler, the plasma explicit, so the cytoplasm's "
+                               "viscosity does not set dt; explicit when μ_in ≤ μ_out, where it would lift nothing) "
+                               "or explicit (dt ≤ 0.125 h²ρ/μ_in)",
+                               {{"implicit-cell", sph::ViscousStep::ImplicitCell}, {"explicit", sph::ViscousStep::Explicit}},
+                               [](auto& s) -> auto& { return s.fluid.viscous_step; }),
+  };
 }
 
 }  // namespace
