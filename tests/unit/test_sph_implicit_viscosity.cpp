@@ -4,10 +4,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <random>
 
 #include "solver/common/errors.hpp"
 #include "solver/sph/fluid_solver.hpp"
+#include "tests/support/sph_periodic_box.hpp"
 
 using namespace pcrit;
 using namespace pcrit::sph;
@@ -91,32 +91,12 @@ TEST(ImplicitViscosity, ShearWaveDecaysAtTheViscousRateAtStepsPastTheExplicitLim
 }
 
 // Two phases, the cytoplasm implicit and the plasma explicit, random velocities on a jittered
-// lattice: every pair force, including those across the boundary of the implicit set, is
-// antisymmetric whatever the solver's residual, so Σ m v changes only by round-off.
+// lattice (tests/support/sph_periodic_box.hpp): every pair force, including those across the
+// boundary of the implicit set, is antisymmetric whatever the solver's residual, so Σ m v changes
+// only by round-off.
 TEST(ImplicitViscosity, MixedStepConservesMomentum) {
-  const double d = kD;
-  Domain dom;
-  dom.lo_m = Vec3::Zero();
-  dom.hi_m = Vec3::Constant(10 * d);
-  dom.periodic = {true, true, true};
-  std::mt19937 rng(3);
-  std::uniform_real_distribution<double> u(-1, 1);
-  Particles p;
-  for (int i = 0; i < 10; ++i)
-    for (int j = 0; j < 10; ++j)
-      for (int k = 0; k < 10; ++k) {
-        const Vec3 r = d * (Vec3(i + 0.5, j + 0.5, k + 0.5) + 0.1 * Vec3(u(rng), u(rng), u(rng)));
-        const bool cyto = i < 5;
-        p.add(r, 1e-3 * Vec3(u(rng), u(rng), u(rng)), 1e-15, 1000 * (1 + 0.01 * u(rng)), cyto ? 6e-3 : 1.2e-3,
-              cyto ? Phase::Cytoplasm : Phase::Plasma);
-      }
-  SphSettings set;
-  set.h_m = 1.3 * d;
-  set.rho0_kg_per_m3 = 1000;
-  set.sound_speed_m_per_s = 1.0;
-  set.background_pressure_pa = 10;
-  set.implicit_viscosity = phase_bit(Phase::Cytoplasm);
-  FluidSolver s(dom, std::move(p), set);
+  FluidSolver s = pcrit::sph::testing::periodic_box(3, phase_bit(Phase::Cytoplasm));
+  const double h = s.settings().h_m;
   const Vec3 p0 = s.momentum();
   double scale = 0;
   for (std::size_t i = 0; i < s.particles().size(); ++i) scale += s.particles().mass_kg[i] * s.particles().velocity(i).norm();
@@ -126,7 +106,7 @@ TEST(ImplicitViscosity, MixedStepConservesMomentum) {
   s.extrapolate_walls();
   s.compute_rates();
   const double dt = s.time_step_limits().viscous_s;
-  EXPECT_GT(dt, 2.5 * 0.125 * set.h_m * set.h_m * 990 / 6e-3);
+  EXPECT_GT(dt, 2.5 * 0.125 * h * h * 990 / 6e-3);
   for (int m = 0; m < 50; ++m) s.step(dt);
   EXPECT_LT((s.momentum() - p0).norm(), 1e-12 * scale);
   double scale1 = 0;

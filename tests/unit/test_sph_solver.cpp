@@ -8,9 +8,11 @@
 #include <random>
 
 #include "solver/sph/flow_runner.hpp"
+#include "tests/support/sph_periodic_box.hpp"
 
 using namespace pcrit;
 using namespace pcrit::sph;
+using pcrit::sph::testing::periodic_box;
 
 namespace {
 Scene coarse_funnel(double dp_pa) {
@@ -22,33 +24,6 @@ Scene coarse_funnel(double dp_pa) {
 
 void run_steps(FluidSolver& s, int n) {
   for (int k = 0; k < n; ++k) s.step(s.time_step_limits().dt_s());
-}
-
-// A fully periodic box of 10³ lattice sites, positions jittered by ±0.1 d, random velocities
-// and densities; every third particle is cytoplasm (5× the plasma viscosity).
-FluidSolver periodic_box(unsigned seed) {
-  const double d = 1e-6, h = 1.3 * d;
-  Domain dom;
-  dom.lo_m = Vec3::Zero();
-  dom.hi_m = Vec3::Constant(10 * d);
-  dom.periodic = {true, true, true};
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> u(-1, 1);
-  Particles p;
-  for (int i = 0; i < 10; ++i)
-    for (int j = 0; j < 10; ++j)
-      for (int k = 0; k < 10; ++k) {
-        const Vec3 r = d * (Vec3(i + 0.5, j + 0.5, k + 0.5) + 0.1 * Vec3(u(rng), u(rng), u(rng)));
-        const bool cyto = (i + j + k) % 3 == 0;
-        p.add(r, 1e-3 * Vec3(u(rng), u(rng), u(rng)), 1e-15, 1000 * (1 + 0.01 * u(rng)), cyto ? 6e-3 : 1.2e-3,
-              cyto ? Phase::Cytoplasm : Phase::Plasma);
-      }
-  SphSettings s;
-  s.h_m = h;
-  s.rho0_kg_per_m3 = 1000;
-  s.sound_speed_m_per_s = 1.0;
-  s.background_pressure_pa = 10;
-  return FluidSolver(dom, std::move(p), s);
 }
 }  // namespace
 
