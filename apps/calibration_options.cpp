@@ -18,10 +18,15 @@ void add_model_options(CLI::App* sub, std::shared_ptr<calib::ModelChoice> choice
 }
 
 nlohmann::json report_tables(const calib::ModelChoice& choice) {
+  if (choice.name != "surrogate") return nlohmann::json::object();
+  return report_tables(choice, calib::surrogate_tables(choice));
+}
+
+nlohmann::json report_tables(const calib::ModelChoice& choice, const std::vector<calib::SurrogateSet::Member>& tables) {
   nlohmann::json j = nlohmann::json::object();
   if (choice.name != "surrogate") return j;
   nlohmann::json names = nlohmann::json::array(), provenance = nlohmann::json::array();
-  for (const auto& m : calib::surrogate_tables(choice)) {
+  for (const auto& m : tables) {
     const auto& p = m.table.provenance;
     std::printf("table: %s — %s; %s; code %s\n", m.label.c_str(), p.at("source").c_str(), p.at("resolution").c_str(),
                 p.at("code_version").c_str());

@@ -21,6 +21,8 @@ void add_model_options(CLI::App* sub, std::shared_ptr<calib::ModelChoice> choice
 // and "(built in)") and "table_provenance" (each one's source, resolution and code_version). An
 // empty object, and nothing printed, for another model.
 nlohmann::json report_tables(const calib::ModelChoice& choice);
+// The same for tables the caller has loaded already (calib::surrogate_tables(choice)).
+nlohmann::json report_tables(const calib::ModelChoice& choice, const std::vector<calib::SurrogateSet::Member>& tables);
 
 // --tension-n-per-m and --rear-radius-um only.
 void add_young_laplace_options(CLI::App* sub, std::shared_ptr<calib::ModelChoice> choice);

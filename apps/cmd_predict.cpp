@@ -34,8 +34,9 @@ Command register_predict(CLI::App& app) {
               if (choice->table_paths.size() > 1)
                 throw InputError("--check-table: needs one --table or none (the default; it checks one table's "
                                  "interpolation; got " + std::to_string(choice->table_paths.size()) + ")");
-              const nlohmann::json tables = report_tables(*choice);
-              const calib::SurrogateTable table = std::move(calib::surrogate_tables(*choice).front().table);
+              const auto loaded = calib::surrogate_tables(*choice);
+              const nlohmann::json tables = report_tables(*choice, loaded);
+              const calib::SurrogateTable& table = loaded.front().table;
               nlohmann::json axes = nlohmann::json::array();
               for (const auto& e : calib::holdout_errors(table, scene->membrane.shape.r0_m)) {
                 std::printf("%-10s held out %4d nodes: max |rel. error| %.3e (at t %.4g, w %.4g, kappa_hat %.4g), rms %.3e\n",

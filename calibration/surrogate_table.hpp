@@ -72,5 +72,4 @@ struct CriticalPressureSample {
 SurrogateTable make_surrogate_table(const std::vector<CriticalPressureSample>& samples, double r0_m,
                                     std::map<std::string, std::string> provenance, double* max_spread = nullptr);
 
-
 }  // namespace pcrit::calib
