@@ -405,13 +405,6 @@ double FluidSolver::min_density_kg_per_m3() const {
   return r;
 }
 
-double FluidSolver::max_viscosity_pa_s() const {
-  double m = 0;
-  for (std::size_t i = 0; i < p_.size(); ++i)
-    if (p_.phase[i] != Phase::Wall) m = std::max(m, p_.mu_pa_s[i]);
-  return m;
-}
-
 double FluidSolver::explicit_pair_viscosity_pa_s() const {
   const PhaseMask imp = implicit_.phases();
   double all = 0, expl = 0;

@@ -124,8 +124,8 @@ class FluidSolver {
   TimeStepLimits time_step_limits() const;
   double max_speed_m_per_s() const;
   double max_accel_m_per_s2() const;
-  double max_viscosity_pa_s() const;
-  // The largest pair viscosity an explicit particle sees (the viscous step limit's μ).
+  // The largest pair viscosity an explicit particle sees (the viscous step limit's μ): with no
+  // implicit phase, the largest viscosity.
   double explicit_pair_viscosity_pa_s() const;
   double min_density_kg_per_m3() const;  // over non-wall particles
   // Σ m v over non-wall particles [kg m/s].

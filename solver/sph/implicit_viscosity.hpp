@@ -3,18 +3,19 @@
 // phases (the cell: cytoplasm and membrane), the rest of the fluid explicit.
 //
 // Why: the explicit term is stable only for dt ≤ 0.125 h²ρ/μ, and the cytoplasm (μ_in = 5 μ_out)
-// held the whole channel's step at a fifth of what the plasma needs. The cell is a small part of
-// the particles, so solving implicitly there alone costs a few cheap sparse products a step.
+// held the whole channel's step at a fifth of what the plasma needs. The cell is a quarter of the
+// moving particles at d = 0.15 R0, so solving implicitly there alone costs a few sparse products a step.
 //
 // For an implicit particle i (V_j the neighbour's new velocity if it is implicit, its ghost or
 // old velocity gv_j if not):
 //     v_i' = v_i* + dt Σ_j a_ij (V_j − v_i'),   a_ij = 2 k_L μ_ij m_j |F_ij| r²/((r² + η²) ρ_i ρ_j),
 // the explicit term's pair coefficient, computed in the same loop (FluidSolver::compute_rates).
-// m_i a_ij is symmetric, so the system is symmetric positive definite in the mass-weighted inner product;
-// it is solved by conjugate gradients with the diagonal as preconditioner, the three velocity
-// components side by side. An explicit particle next to the cell then takes the pair's reaction
-// with the cell's new velocity, dt a_ij (v_j' − v_i), so every pair force is antisymmetric and
-// the viscous term conserves momentum exactly (to the solver's tolerance).
+// m_i a_ij is symmetric, so the system is symmetric positive definite in the mass-weighted inner
+// product; it is solved by conjugate gradients with the diagonal as preconditioner, the three
+// velocity components side by side. The new velocity is v* plus the pair forces at the solution,
+// and an explicit particle next to the cell takes the pair's reaction with the cell's new velocity,
+// dt a_ij (v_j' − v_i): every pair force is antisymmetric, and the viscous term conserves momentum
+// to round-off whatever the solver's residual.
 #include <array>
 #include <cstdint>
 #include <vector>
