@@ -2,6 +2,7 @@
 #include <iostream>
 
 #include "apps/cli_common.hpp"
+#include "solver/critical/bisection.hpp"
 #include "solver/run/run_output.hpp"
 #include "solver/scene/scene_fields.hpp"
 #include "solver/scene/scene_json.hpp"
@@ -26,20 +27,39 @@ Command register_simulate(CLI::App& app) {
   auto json_path = std::make_shared<std::string>();
   auto out_dir = std::make_shared<std::string>();
   auto vtk_every = std::make_shared<int>(0);
+  auto retries = std::make_shared<int>(BisectionOptions{}.undecided_retries);
   add_scene_options(sub, scene);
   add_run_options(sub, *run);
   add_json_option(sub, *json_path);
   sub->add_option("--out", *out_dir, "output directory (trajectory.csv, crossings.csv, VTK frames)");
   sub->add_option("--vtk-every", *vtk_every, "write a VTK frame every N samples (0: none)")->check(CLI::Range(0, 1000000));
+  sub->add_option("--undecided-retries", *retries,
+                  "times a run still undecided at t_max goes on, each time to twice the t_max before (as the "
+                  "bisection does): the blocked window can be longer than t_max (100 τ_cell = 0.47 s on the default "
+                  "scene)")
+      ->check(CLI::Range(0, 5))->capture_default_str()->group("Run");
   return {sub, [=]() {
             validate_scene(*scene);
             CellRun cell(*scene, *run);
             std::unique_ptr<RunOutputWriter> writer;
             if (!out_dir->empty()) writer = std::make_unique<RunOutputWriter>(*out_dir, *vtk_every);
-            const RunSummary s = cell.run(1.0, writer.get(), 10.0);
+            // An undecided run goes on from where it stopped (CellRun::run): the same steps as
+            // one run to the longer t_max.
+            double factor = 1.0;
+            RunSummary s = cell.run(factor, writer.get(), 10.0);
+            double wall_s = s.wall_s;
+            for (int k = 0; k < *retries && s.outcome == Outcome::Undecided; ++k) {
+              factor *= BisectionOptions{}.t_max_growth;
+              std::cerr << "pcrit: undecided at t = " << s.t_sim_s << " s; going on to " << factor * run->t_max_s
+                        << " s\n";
+              s = cell.run(factor, writer.get(), 10.0);
+              wall_s += s.wall_s;
+            }
+            s.wall_s = wall_s;
             nlohmann::json j = s.to_json();
             j["scene"] = scene_to_json(*scene);
             j["run_options"] = run->to_json();
+            j["t_max_reached_s"] = factor * run->t_max_s;
             write_json(*json_path, j);
             std::cout << "outcome " << to_string(s.outcome) << " at t = " << s.t_sim_s << " s after " << s.steps
                       << " steps (" << s.wall_s << " s wall); Re = " << s.reynolds << ", Ma = " << s.mach

@@ -15,7 +15,7 @@ for mu in 0.006 0.0012; do
     [ "$mu" = 0.0012 ] && [ "$m" != 0.1 ] && [ "$m" != 0.05 ] && continue
     name="$mu-$m"
     mkdir -p "$out/$name"
-    OMP_NUM_THREADS=2 build/pcrit simulate --config data/scenes/wu2015.toml --dp-pa 12 --t-max-s "$tmax" \
+    OMP_NUM_THREADS=2 build/pcrit simulate --config data/scenes/wu2015.toml --dp-pa 12 --t-max-s "$tmax" --undecided-retries 0 \
       --mu-in-pa-s "$mu" --pressure-mach "$m" --out "$out/$name" --json "$out/$name.json" > /dev/null 2>&1
     runs+=("$name")
   done

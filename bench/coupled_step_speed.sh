@@ -16,7 +16,7 @@ for d in 0.3 0.2 0.15; do
   for scheme in explicit:0.1 explicit:0.05 implicit-cell:0.05; do
     mkdir -p "$out/$d-$scheme"
     OMP_NUM_THREADS=1 build/pcrit simulate --config data/scenes/wu2015.toml --d-over-r0 "$d" --dp-pa "$dp" \
-      --t-max-s "$tmax" --viscous-step "${scheme%:*}" --pressure-mach "${scheme#*:}" --out "$out/$d-$scheme" \
+      --t-max-s "$tmax" --undecided-retries 0 --viscous-step "${scheme%:*}" --pressure-mach "${scheme#*:}" --out "$out/$d-$scheme" \
       --json "$out/$d-$scheme.json" > /dev/null 2>&1
   done
 done

@@ -81,7 +81,7 @@ PY
   sim="$OUT/$name.simulate.json"
   t0=$(date +%s.%N)
   set +e
-  build/pcrit simulate --config data/scenes/wu2015.toml --d-over-r0 "$D" --dp-pa "$dp" --t-max-s "$T_MAX" "${a[@]}" \
+  build/pcrit simulate --config data/scenes/wu2015.toml --d-over-r0 "$D" --dp-pa "$dp" --t-max-s "$T_MAX" --undecided-retries 0 "${a[@]}" \
     --json "$sim" > "$OUT/$name.simulate.log" 2>&1
   sim_exit=$?
   set -e

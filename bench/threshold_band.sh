@@ -21,7 +21,7 @@ run() {
   dp=$1
   shift
   OMP_NUM_THREADS=1 OMP_WAIT_POLICY=PASSIVE "$PCRIT" simulate --config data/scenes/wu2015.toml --d-over-r0 0.3 \
-    --mu-in-pa-s 1.2e-3 --density-scale 7.5 --t-max-s 0.5 --t-um "$T_UM" --w-um "$W_UM" --kappa-j "$KAPPA_J" --dp-pa "$dp" "$@" \
+    --mu-in-pa-s 1.2e-3 --density-scale 7.5 --t-max-s 0.5 --undecided-retries 0 --t-um "$T_UM" --w-um "$W_UM" --kappa-j "$KAPPA_J" --dp-pa "$dp" "$@" \
     --out "$OUT/dp$dp" --json "$OUT/dp$dp.json" > "$OUT/dp$dp.log" 2>&1 || true
 }
 n=0

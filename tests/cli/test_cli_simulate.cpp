@@ -2,6 +2,8 @@
 // and nothing is printed as a result.
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+
 #include <cstdio>
 #include <fstream>
 #include <iterator>
@@ -34,11 +36,30 @@ TEST(SimulateCli, MachGuardExitsThree) {
       << r.output;
 }
 
+TEST(SimulateCli, AnUndecidedRunGoesOnToTwiceItsTMaxAtEachRetryAsOneLongerRunWould) {
+  // 0.5 ms is far too short for a verdict: with two retries the run goes on to 1 and then 2 ms,
+  // and ends where one run to 2 ms ends, step for step.
+  const std::string dir = ::testing::TempDir();
+  const auto summary = [&](const std::string& opts, const std::string& name) {
+    const CliResult r = run_pcrit("simulate" + kCoarse + " --dp-pa 6" + opts + " --json " + dir + name);
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    std::ifstream in(dir + name);
+    return nlohmann::json::parse(in);
+  };
+  const auto retried = summary(" --t-max-s 0.0005 --undecided-retries 2", "retried.json");
+  const auto once = summary(" --t-max-s 0.002 --undecided-retries 0", "once.json");
+  EXPECT_EQ(retried["outcome"], "undecided");
+  EXPECT_DOUBLE_EQ(retried["t_max_reached_s"].get<double>(), 0.002);
+  EXPECT_EQ(retried["steps"], once["steps"]);
+  EXPECT_EQ(retried["t_sim_s"], once["t_sim_s"]);
+  EXPECT_EQ(retried["max_velocity_m_per_s"], once["max_velocity_m_per_s"]);
+}
+
 TEST(SimulateCli, BadRunOptionsExitTwo) {
   for (const std::string bad : {" --t-max-s -1", " --substep-safety 2", " --vtk-every -3", " --wall-range-over-d 0",
                                  " --membrane-wall-contact glue", " --barrier-range-over-d 0.9",
                                  " --block-probe-um 2", " --block-probe-um -0.1", " --pressure-mach 0.5",
-                                 " --pressure-mach 0"}) {
+                                 " --pressure-mach 0", " --undecided-retries 6"}) {
     const CliResult r = run_pcrit("simulate" + kCoarse + bad);
     EXPECT_EQ(r.exit_code, 2) << bad << ": " << r.output;
     EXPECT_NE(r.output.find(bad.substr(1, bad.find(' ', 1) - 1)), std::string::npos) << r.output;
