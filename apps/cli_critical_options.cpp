@@ -36,6 +36,13 @@ void add_critical_options(CLI::App* sub, CriticalCliOptions& c) {
   sub->add_option("--undecided-retries", c.critical.bisection.undecided_retries,
                   "times an undecided run is watched again, each time to twice the t_max before (the coupled run goes on where it stopped)")
       ->check(CLI::Range(0, 5))->capture_default_str()->group(g);
+  sub->add_option("--reynolds-max", c.coupled.reynolds_max,
+                  "sph: every run of one ΔP_c at the density scale whose estimated Re (at twice the cell-free "
+                  "funnel's peak velocity at the tip, the velocity the sound speed is set for) at the bracket's top "
+                  "pressure is this, at most the "
+                  "scene's --density-scale and at least 1; a bracket that must grow higher begins again at the lower "
+                  "scale. 0: the scene's scale")
+      ->check(CLI::Range(0.0, 10.0))->capture_default_str()->group(g);
   sub->add_flag("--warm-start", c.coupled.warm_start,
                 "start runs above the highest blocked pressure from its blocked state")->group(g);
   c.coupled.progress_interval_s = 60.0;  // a sweep's run takes up to an hour: its log shows it going
@@ -93,9 +100,15 @@ void print_evaluation(const Evaluation& e, const CriticalResult& s) {
     std::snprintf(buf, sizeof buf, "%.4f", p);
     return p > 0 ? std::string(buf) : std::string("?");
   };
-  std::fprintf(stderr, "  ΔP = %.4f Pa: %s%s (t_sim %.4f s, wall %.1f s); bracket [%s, %s] Pa\n", e.dp_pa,
-               to_string(e.outcome), e.cached ? " (cached)" : "", e.t_sim_s, e.wall_s, bound(s.lo_pa).c_str(),
-               bound(s.hi_pa).c_str());
+  std::string scale;
+  if (e.density_scale > 0) {
+    char buf[96];
+    std::snprintf(buf, sizeof buf, ", density scale %.4g, Re %.3g, Ma %.3g", e.density_scale, e.reynolds, e.mach);
+    scale = buf;
+  }
+  std::fprintf(stderr, "  ΔP = %.4f Pa: %s%s (t_sim %.4f s, wall %.1f s%s); bracket [%s, %s] Pa\n", e.dp_pa,
+               to_string(e.outcome), e.cached ? " (cached)" : "", e.t_sim_s, e.wall_s, scale.c_str(),
+               bound(s.lo_pa).c_str(), bound(s.hi_pa).c_str());
 }
 
 void finish_critical_options(CriticalCliOptions& c) {

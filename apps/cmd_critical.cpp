@@ -67,6 +67,9 @@ Command register_critical(CLI::App& app) {
               std::printf("ΔP_c not converged (%s): bracket [%.4f, %.4f] Pa after %zu evaluations\n",
                           r.status.c_str(), r.lo_pa, r.hi_pa, r.evaluations.size());
             }
+            if (r.density_scale > 0)
+              std::printf("  every run of the bracket at density scale %.4g: Re ≤ %.3g, Ma ≤ %.3g (measured)\n",
+                          r.density_scale, j["max_reynolds"].get<double>(), j["max_mach"].get<double>());
             return 0;
           }};
 }

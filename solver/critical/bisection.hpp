@@ -40,6 +40,7 @@ struct CriticalResult {
   // (ΔP_c < min_dp_pa), "max_evaluations".
   std::string status;
   std::vector<Evaluation> evaluations;  // in the order they were asked for
+  double density_scale = 0.0;           // the scale every run of the final bracket used (0: none)
 };
 
 // Called after each evaluation (progress reporting, persistence).

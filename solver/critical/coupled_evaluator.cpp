@@ -1,7 +1,10 @@
 #include "solver/critical/coupled_evaluator.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
+
+#include "solver/sph/flow_setup.hpp"
 
 namespace pcrit {
 
@@ -29,6 +32,9 @@ class CoupledEvaluator : public OutcomeEvaluator {
     ev.wall_s = r.wall_s;
     ev.t_max_factor = t_max_factor;
     ev.warm_start = warm || (go_on && undecided_warm_);
+    ev.density_scale = s.fluid.density_scale;
+    ev.reynolds = r.reynolds;
+    ev.mach = r.mach;
     if (r.outcome == Outcome::Undecided) {
       undecided_warm_ = ev.warm_start;
       undecided_ = std::move(run);
@@ -52,11 +58,25 @@ class CoupledEvaluator : public OutcomeEvaluator {
 };
 }  // namespace
 
+double density_scale_for_reynolds(const Scene& scene, double dp_pa, double reynolds_max, double velocity_margin) {
+  Scene s = scene;
+  s.dp_pa = dp_pa;
+  const double u = velocity_margin * sph::funnel_peak_velocity_estimate(s);
+  const double at_max = reynolds_max * s.fluid.mu_out_pa_s / (s.fluid.rho_kg_per_m3 * u * s.geometry.t_m);
+  return std::min(s.fluid.density_scale, std::max(1.0, at_max));
+}
+
 EvaluatorFactory coupled_evaluator_factory(const CoupledEvaluatorOptions& options) {
   EvaluatorFactory f;
   f.make = [options](const Scene& scene) { return std::make_unique<CoupledEvaluator>(scene, options); };
   // Warm starts are part of the key: their agreement with cold starts is shown, not assumed.
-  f.run_options = {{"model", "sph-membrane"}, {"run", options.run.to_json()}, {"warm_start", options.warm_start}};
+  f.run_options = {{"model", "sph-membrane"}, {"run", options.run.to_json()}, {"warm_start", options.warm_start},
+                   {"reynolds_max", options.reynolds_max}};
+  if (options.reynolds_max > 0)
+    f.density_scale_for_top = [re = options.reynolds_max, margin = options.run.coupling.velocity_margin](
+                                  const Scene& scene, double top_dp_pa) {
+      return density_scale_for_reynolds(scene, top_dp_pa, re, margin);
+    };
   // Particles ∝ d⁻³, and steps per simulated second ∝ d⁻² at the viscous step limit.
   f.expected_cost = [](const Scene& scene, const BisectionOptions&) { return std::pow(scene.d_over_r0, -5.0); };
   return f;

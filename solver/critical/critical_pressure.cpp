@@ -1,5 +1,6 @@
 #include "solver/critical/critical_pressure.hpp"
 
+#include <algorithm>
 #include <chrono>
 
 #include "pcrit_version.hpp"
@@ -57,16 +58,26 @@ CriticalResult critical_pressure(const Scene& scene, const CriticalOptions& opti
 nlohmann::json to_json(const Evaluation& ev) {
   return {{"dp_pa", ev.dp_pa},         {"outcome", to_string(ev.outcome)}, {"t_sim_s", ev.t_sim_s},
           {"wall_s", ev.wall_s},       {"t_max_factor", ev.t_max_factor},  {"warm_start", ev.warm_start},
-          {"cached", ev.cached}};
+          {"cached", ev.cached},       {"density_scale", ev.density_scale}, {"reynolds", ev.reynolds},
+          {"mach", ev.mach}};
 }
 
 nlohmann::json to_json(const CriticalResult& r) {
   nlohmann::json evs = nlohmann::json::array();
-  for (const auto& e : r.evaluations) evs.push_back(to_json(e));
+  // The largest Re and Ma among the runs at the final bracket's density scale.
+  double re = 0, ma = 0;
+  for (const auto& e : r.evaluations) {
+    evs.push_back(to_json(e));
+    if (e.density_scale != r.density_scale) continue;
+    re = std::max(re, e.reynolds), ma = std::max(ma, e.mach);
+  }
   return {{"dp_c_pa", r.dp_c_pa},
           {"bracket_pa", {r.lo_pa, r.hi_pa}},
           {"converged", r.converged},
           {"status", r.status},
+          {"density_scale", r.density_scale},
+          {"max_reynolds", re},
+          {"max_mach", ma},
           {"evaluations", evs}};
 }
 

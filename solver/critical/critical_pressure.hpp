@@ -25,6 +25,10 @@ struct EvaluatorFactory {
   // Relative cost of a point (any unit), when the model can estimate it: a sweep over several
   // slots starts the longest first, so that the last to finish is not a long one started late.
   std::function<double(const Scene&, const BisectionOptions&)> expected_cost;
+  // When set, every run of one ΔP_c uses the density scale this returns for the bracket's top
+  // pressure (the highest the bisection may run): run_point starts at the first pressure and,
+  // when the bracket must grow above it, begins again one expansion higher at that top's scale.
+  std::function<double(const Scene&, double top_dp_pa)> density_scale_for_top;
 };
 
 struct CriticalOptions {

@@ -17,6 +17,10 @@ struct Evaluation {
   double t_max_factor = 1.0;  // t_max used, as a multiple of the scene's t_max
   bool warm_start = false;    // started from the blocked state of a lower ΔP
   bool cached = false;        // served from the evaluation cache, not run
+  // The coupled run's numerical density scale (0 for a model without one), and the Reynolds and
+  // Mach numbers it reached at its peak fluid velocity (0 when not measured).
+  double density_scale = 0.0;
+  double reynolds = 0.0, mach = 0.0;
 };
 
 // Anything that can decide passed/blocked at a pressure: the coupled SPH run, a cache in

@@ -71,12 +71,63 @@ PointJob prepare_point(const Scene& scene, int index, const CriticalOptions& opt
 
 CriticalResult run_point(const Scene& scene, const PointJob& job, const EvaluatorFactory& factory,
                          const EvaluationCallback& on_evaluation, CriticalResult* so_far) {
-  std::unique_ptr<OutcomeEvaluator> inner = factory.make(scene);
-  Reusing evaluator(*inner, job.reusable);
-  return bisect_critical_pressure(evaluator, job.bisection, [&](const Evaluation& ev, const CriticalResult& s) {
-    if (so_far) *so_far = s;
-    if (on_evaluation) on_evaluation(ev, s);
-  });
+  if (!factory.density_scale_for_top) {
+    std::unique_ptr<OutcomeEvaluator> inner = factory.make(scene);
+    Reusing evaluator(*inner, job.reusable);
+    return bisect_critical_pressure(evaluator, job.bisection, [&](const Evaluation& ev, const CriticalResult& s) {
+      if (so_far) *so_far = s;
+      if (on_evaluation) on_evaluation(ev, s);
+    });
+  }
+  // One density scale for every run of the final bracket, the one of its top pressure. Each
+  // attempt bisects below a top; a bracket that must grow past it (blocks_at_max) begins again one
+  // expansion higher, from the old top, at the new top's scale. Only the runs at one scale answer
+  // for each other.
+  BisectionOptions b = job.bisection;
+  const double max_dp = b.max_dp_pa;
+  double top = std::clamp(b.initial_dp_pa, b.min_dp_pa, max_dp);
+  if (top <= b.min_dp_pa) top = std::min(max_dp, b.min_dp_pa * b.expand_factor);  // a top above the floor
+  std::vector<Evaluation> all;  // every attempt's evaluations, in order
+  for (;;) {
+    Scene s = scene;
+    s.fluid.density_scale = factory.density_scale_for_top(scene, top);
+    std::vector<Evaluation> reusable;
+    const auto take_same_scale = [&](const std::vector<Evaluation>& list) {
+      for (const Evaluation& e : list)
+        if (e.density_scale == s.fluid.density_scale) reusable.push_back(e);
+    };
+    take_same_scale(job.reusable);
+    take_same_scale(all);
+    BisectionOptions bk = b;
+    bk.max_dp_pa = top;
+    bk.initial_dp_pa = std::min(b.initial_dp_pa, top);
+    bk.max_evaluations = b.max_evaluations - static_cast<int>(all.size());
+    // What the caller sees: this attempt's bracket after every earlier attempt's evaluations.
+    const auto with_earlier = [&](CriticalResult r) {
+      r.evaluations.insert(r.evaluations.begin(), all.begin(), all.end());
+      r.density_scale = s.fluid.density_scale;
+      return r;
+    };
+    CriticalResult r;
+    if (bk.max_evaluations > 0) {
+      std::unique_ptr<OutcomeEvaluator> inner = factory.make(s);
+      Reusing evaluator(*inner, reusable);
+      r = bisect_critical_pressure(evaluator, bk, [&](const Evaluation& ev, const CriticalResult& part) {
+        const CriticalResult merged = with_earlier(part);
+        if (so_far) *so_far = merged;
+        if (on_evaluation) on_evaluation(ev, merged);
+      });
+    } else {
+      r.status = "max_evaluations";
+    }
+    if (r.status == "blocks_at_max" && top < max_dp) {
+      all = with_earlier(r).evaluations;
+      b.initial_dp_pa = top;
+      top = std::min(max_dp, top * b.expand_factor);
+      continue;
+    }
+    return with_earlier(r);
+  }
 }
 
 nlohmann::json to_json(const PointJob& job) {
@@ -108,6 +159,9 @@ Evaluation evaluation_from_json(const nlohmann::json& j) {
   e.t_max_factor = j.at("t_max_factor");
   e.warm_start = j.at("warm_start");
   e.cached = j.at("cached");
+  e.density_scale = j.value("density_scale", 0.0);
+  e.reynolds = j.value("reynolds", 0.0);
+  e.mach = j.value("mach", 0.0);
   return e;
 }
 

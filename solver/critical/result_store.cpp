@@ -70,10 +70,24 @@ ResultStore::ResultStore(const std::string& path) : path_(path) {
       "CREATE TABLE IF NOT EXISTS keys (key TEXT PRIMARY KEY, inputs_json TEXT NOT NULL);"
       "CREATE TABLE IF NOT EXISTS evaluations (key TEXT NOT NULL, dp_pa REAL NOT NULL, t_max_factor REAL NOT NULL,"
       " outcome TEXT NOT NULL, t_sim_s REAL, wall_s REAL, warm_start INTEGER,"
-      " created_utc TEXT DEFAULT CURRENT_TIMESTAMP, PRIMARY KEY (key, dp_pa, t_max_factor));"
+      " created_utc TEXT DEFAULT CURRENT_TIMESTAMP, density_scale REAL NOT NULL DEFAULT 0, reynolds REAL,"
+      " mach REAL, PRIMARY KEY (key, dp_pa, t_max_factor, density_scale));"
       "CREATE TABLE IF NOT EXISTS critical (key TEXT PRIMARY KEY, inputs_json TEXT NOT NULL, dp_c_pa REAL,"
       " lo_pa REAL, hi_pa REAL, converged INTEGER, status TEXT, evaluations INTEGER, wall_s REAL,"
       " created_utc TEXT DEFAULT CURRENT_TIMESTAMP);");
+  Stmt columns(db_, "SELECT COUNT(*) FROM pragma_table_info('evaluations') WHERE name = 'density_scale'");
+  columns.step();
+  scaled_evaluations_ = columns.integer(0) > 0;
+}
+
+// A store written before evaluations carried their density scale gets the columns at its first
+// write, not when it is only read. Its primary key stays (key, ΔP, t_max factor): two runs at
+// one ΔP and two scales then keep the later, and the other is run again if asked for.
+void ResultStore::add_scale_columns() {
+  if (scaled_evaluations_) return;
+  exec("ALTER TABLE evaluations ADD COLUMN density_scale REAL NOT NULL DEFAULT 0;"
+       "ALTER TABLE evaluations ADD COLUMN reynolds REAL; ALTER TABLE evaluations ADD COLUMN mach REAL;");
+  scaled_evaluations_ = true;
 }
 
 ResultStore::~ResultStore() { sqlite3_close(db_); }
@@ -92,9 +106,11 @@ void ResultStore::describe_key(const std::string& key, const std::string& inputs
 }
 
 std::vector<Evaluation> ResultStore::evaluations(const std::string& key) const {
-  Stmt s(db_,
-         "SELECT dp_pa, t_max_factor, outcome, t_sim_s, wall_s, warm_start FROM evaluations WHERE key = ? ORDER BY "
-         "rowid");
+  Stmt s(db_, scaled_evaluations_
+                  ? "SELECT dp_pa, t_max_factor, outcome, t_sim_s, wall_s, warm_start, density_scale, reynolds, mach "
+                    "FROM evaluations WHERE key = ? ORDER BY rowid"
+                  : "SELECT dp_pa, t_max_factor, outcome, t_sim_s, wall_s, warm_start, 0, 0, 0 FROM evaluations "
+                    "WHERE key = ? ORDER BY rowid");
   s.bind(1, key);
   std::vector<Evaluation> out;
   while (s.step()) {
@@ -105,6 +121,9 @@ std::vector<Evaluation> ResultStore::evaluations(const std::string& key) const {
     ev.t_sim_s = s.real(3);
     ev.wall_s = s.real(4);
     ev.warm_start = s.integer(5) != 0;
+    ev.density_scale = s.real(6);
+    ev.reynolds = s.real(7);
+    ev.mach = s.real(8);
     ev.cached = true;
     out.push_back(ev);
   }
@@ -112,9 +131,10 @@ std::vector<Evaluation> ResultStore::evaluations(const std::string& key) const {
 }
 
 void ResultStore::store_evaluation(const std::string& key, const Evaluation& ev) {
+  add_scale_columns();
   Stmt(db_,
-       "INSERT OR REPLACE INTO evaluations (key, dp_pa, t_max_factor, outcome, t_sim_s, wall_s, warm_start) VALUES "
-       "(?, ?, ?, ?, ?, ?, ?)")
+       "INSERT OR REPLACE INTO evaluations (key, dp_pa, t_max_factor, outcome, t_sim_s, wall_s, warm_start, "
+       "density_scale, reynolds, mach) VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?)")
       .bind(1, key)
       .bind(2, ev.dp_pa)
       .bind(3, ev.t_max_factor)
@@ -122,6 +142,9 @@ void ResultStore::store_evaluation(const std::string& key, const Evaluation& ev)
       .bind(5, ev.t_sim_s)
       .bind(6, ev.wall_s)
       .bind(7, ev.warm_start ? 1 : 0)
+      .bind(8, ev.density_scale)
+      .bind(9, ev.reynolds)
+      .bind(10, ev.mach)
       .step();
 }
 

@@ -1,9 +1,9 @@
 #pragma once
 // SQLite store of forward-run evaluations and critical pressures.
 // Evaluations are keyed by a hash of everything that can change a run's outcome (the
-// scene without ΔP, the run options, the code version) plus ΔP and the t_max factor, so
-// no simulation is run twice; each row is committed on its own, so an interrupted
-// bisection or sweep loses nothing that finished.
+// scene without ΔP, the run options, the code version) plus ΔP, the t_max factor and the
+// run's density scale, so no simulation is run twice; each row is committed on its own, so an
+// interrupted bisection or sweep loses nothing that finished.
 #include <optional>
 #include <string>
 #include <vector>
@@ -54,7 +54,9 @@ class ResultStore {
 
  private:
   void exec(const std::string& sql) const;
+  void add_scale_columns();
   sqlite3* db_ = nullptr;
+  bool scaled_evaluations_ = false;  // the evaluations table has density_scale, reynolds and mach
   std::string path_;
 };
 

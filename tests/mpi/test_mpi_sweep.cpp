@@ -213,6 +213,11 @@ TEST(MpiSweep, TheCoupledModelRunsOnRanksAsInOneProcess) {
     ASSERT_EQ(y.size(), 1u) << key;
     EXPECT_EQ(x[0].t_sim_s, y[0].t_sim_s);
     EXPECT_EQ(x[0].outcome, y[0].outcome);
+    // The run's density scale and its Re and Ma reach rank 0's store as they left the rank.
+    EXPECT_GT(x[0].density_scale, 0.0);
+    EXPECT_EQ(x[0].density_scale, y[0].density_scale);
+    EXPECT_EQ(x[0].reynolds, y[0].reynolds);
+    EXPECT_GT(x[0].mach, 0.0);
   }
 }
 
