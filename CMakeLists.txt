@@ -9,13 +9,19 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
-option(PCRIT_NATIVE "Compile with -march=native (benchmarks); default is portable x86-64-v2" OFF)
+# -march=native: the SPH pair loops vectorise over AVX-512 gathers, 1.46 × faster a coupled step
+# (docs/results.md). OFF builds a portable x86-64-v2 binary, for packaging.
+option(PCRIT_NATIVE "Compile with -march=native; OFF: portable x86-64-v2, for packaging" ON)
 option(PCRIT_WITH_MPI "Build the MPI-distributed sweep" OFF)
 option(PCRIT_BUILD_BENCH "Build the Google Benchmark programs in bench/" ON)
 set(PCRIT_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address,undefined (scripts/sanitizers.sh)")
 
 if(PCRIT_NATIVE)
-  set(PCRIT_ARCH_FLAGS -march=native)
+  # Eigen keeps the layout and the allocator of the distribution's x86-64 Ceres: 16-byte alignment and
+  # plain malloc. With AVX-512 Eigen would align to 64 with its own allocator, and memory one side
+  # allocates and the other frees corrupts the heap (the FitRecovery tests abort). The SPH loops
+  # vectorise over plain arrays and lose nothing.
+  set(PCRIT_ARCH_FLAGS -march=native -DEIGEN_MAX_ALIGN_BYTES=16 -DEIGEN_MALLOC_ALREADY_ALIGNED=1)
 else()
   set(PCRIT_ARCH_FLAGS -march=x86-64-v2)
 endif()

@@ -2,7 +2,7 @@
 // For the paper's cell in its funnel as set up (d/R0 = arg/1000): the exact crossing count by the winding number of every
 // particle in the cell's box (crossing_counter, once per sample), the per-step count
 // (crossing_tracker, every step), and the fluid–membrane barrier (every step).
-// Run with OMP_NUM_THREADS=1; build with -DPCRIT_NATIVE=ON (build-native/).
+// Run with OMP_NUM_THREADS=1 (build/, -march=native by default).
 #include <benchmark/benchmark.h>
 
 #include "solver/coupling/cell_in_funnel.hpp"

@@ -1,6 +1,6 @@
 // Google Benchmark of SPH throughput: particle-steps and pair interactions per second.
 // For the paper's funnel without a cell, at d = 0.15 R0 (≈ 9.4k particles) and at d = 0.057 R0 (≈ 100k).
-// Run with OMP_NUM_THREADS=1 and =2; build with -DPCRIT_NATIVE=ON (build-native/).
+// Run with OMP_NUM_THREADS=1 and =2 (build/, -march=native by default).
 // Pair interactions are counted the usual way: every (i, j) within the kernel support 2h
 // that a loop visits, each direction counted (fluid i ← all j; wall i ← fluid j).
 #include <benchmark/benchmark.h>
