@@ -80,8 +80,8 @@ ResultStore::ResultStore(const std::string& path) : path_(path) {
   scaled_evaluations_ = columns.integer(0) > 0;
 }
 
-// A store written before evaluations carried their density scale gets the columns at its first
-// write, not when it is only read. Its primary key stays (key, ΔP, t_max factor): two runs at
+// A store whose evaluations table lacks the density-scale columns gets them at its first write,
+// not when it is only read. Its primary key stays (key, ΔP, t_max factor): two runs at
 // one ΔP and two scales then keep the later, and the other is run again if asked for.
 void ResultStore::add_scale_columns() {
   if (scaled_evaluations_) return;

@@ -129,10 +129,10 @@ TEST(DensityScaleForReynolds, FallsAsOneOverThePressureBetweenTheScenesScaleAndO
   EXPECT_DOUBLE_EQ(density_scale_for_reynolds(scene, 6.0 * s6 * 10, 0.1, 2.0), 1.0);  // at least the physical density
 }
 
-TEST(ResultStore, AStoreWithoutDensityScalesIsReadAsIsAndGetsTheColumnsAtItsFirstWrite) {
+TEST(ResultStore, AStoreWithoutDensityScalesIsReadAsItIsAndGetsTheColumnsAtItsFirstWrite) {
   const std::string db = temp_db("unscaled_store.db");
   {
-    // The evaluations table as it was before runs carried their density scale, with one row.
+    // An evaluations table without the density-scale columns, with one row.
     sqlite3* raw = nullptr;
     ASSERT_EQ(sqlite3_open(db.c_str(), &raw), SQLITE_OK);
     ASSERT_EQ(sqlite3_exec(raw,
