@@ -6,7 +6,7 @@
 namespace pcrit {
 
 double MembraneWallRule::range_m(double d) const {
-  return std::max(min_range_over_d * d, std::min(range_over_d * d, max_range_m));
+  return std::min(range_over_d * d, max_range_m);
 }
 
 double MembraneWallRule::stiffness_n_per_m(double ks_n_per_m, double dp_pa, double d, double range_m) const {

@@ -22,9 +22,10 @@ struct MembraneWallRule {
   // fifth of the pore. With 0.3 µm the 2.4 µm × 3 µm tip acted like 1.8 × 2.4 µm and the
   // membrane-only ΔP_c was 3.4 × higher (docs/results.md). The
   // resting cell (2.30 µm thick) feels no wall down to T = 2.5 µm; thinner, it starts squeezed.
+  // A film thinner than d is taken as asked (the contact limit r_c → 0 of docs/results.md), never
+  // raised to a floor.
   double range_over_d = 1.0;
   double max_range_m = 0.1e-6;
-  double min_range_over_d = 0.05;
   // k_w = max(stiffness_over_ks · k_s, stiffness_over_load · ΔP d² / r_c): stiff enough to hold
   // the pressure load on a vertex at a fraction of r_c; scales with G_s and ΔP together.
   double stiffness_over_ks = 10.0;

@@ -58,7 +58,6 @@ nlohmann::json to_json(const QuasiStaticOptions& o) {
   return {{"solver", to_string(o.solver)},
           {"wall", {{"range_over_d", o.wall.range_over_d},
                     {"max_range_m", o.wall.max_range_m},
-                    {"min_range_over_d", o.wall.min_range_over_d},
                     {"stiffness_over_ks", o.wall.stiffness_over_ks},
                     {"stiffness_over_load", o.wall.stiffness_over_load}}},
           {"seal_margin_over_d", o.seal_margin_over_d},

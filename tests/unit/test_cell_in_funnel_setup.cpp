@@ -82,6 +82,14 @@ TEST(CellInFunnelSetup, RepulsionRangeIsTheSameInThinAndThickChannels) {
     EXPECT_DOUBLE_EQ(build_cell_in_funnel(s, CouplingOptions{})->wall.range_m, 0.1e-6) << "T = " << t_um;
   }
   EXPECT_DOUBLE_EQ(MembraneWallRule{}.range_m(0.08e-6), 0.08e-6);
+  // A film asked for far below d is the film taken (it was once raised to 0.05 d in silence).
+  MembraneWallRule thin;
+  thin.max_range_m = 0.01e-6;
+  EXPECT_DOUBLE_EQ(thin.range_m(1.17e-6), 0.01e-6);
+  s.d_over_r0 = 0.15;
+  CouplingOptions o;
+  o.wall.max_range_m = 0.01e-6;
+  EXPECT_DOUBLE_EQ(build_cell_in_funnel(s, o)->wall.range_m, 0.01e-6);
 }
 
 TEST(CellInFunnelSetup, FluidSpringsAreSizedFromTheLoadWithAGsFloor) {
