@@ -13,6 +13,7 @@ namespace pcrit::cli {
 namespace {
 constexpr double kStokesReynoldsMax = 0.1;           // the density scale's bound (scene key density-scale)
 constexpr double kWeakCompressibilityMachMax = 0.1;  // density errors ~Ma² ≤ 1 %
+constexpr double kCostlyStepFactor = 1.5;            // more steps than this × the fluid's own: said
 }  // namespace
 
 Command register_simulate(CLI::App& app) {
@@ -80,6 +81,13 @@ Command register_simulate(CLI::App& app) {
                       << " winding checks differed; at samples " << s.fluid_crossings_deep << " deeper than the barrier's " << s.barrier_range_m * 1e6
                       << " µm; deepest " << s.max_crossing_depth_m * 1e6 << " µm), max |ΔA/A0| = "
                       << s.max_area_error << ", max |ΔV/V0| = " << s.max_volume_error << "\n";
+            if (s.outcome == Outcome::Undecided)
+              std::cout << "undecided: " << undecided_reason(s) << "; a longer --t-max-s (or --undecided-retries) "
+                        << "decides it\n";
+            // A stiff membrane costs steps, not stability: say how many more than the fluid needs.
+            if (s.steps_over_fluid_limit > kCostlyStepFactor)
+              std::cout << "cost: the membrane's fastest mode held the step (membrane_resonance), "
+                        << s.steps_over_fluid_limit << " × the steps the fluid's own limits need\n";
             // The numerical density and the reduced sound speed hold only in the Stokes, weakly
             // compressible regime: a run outside it is still reported, with what would bring it back.
             if (s.reynolds > kStokesReynoldsMax) {

@@ -37,7 +37,6 @@ nlohmann::json RunOptions::to_json() const {
             {"wall_range_over_d", coupling.wall.range_over_d},
             {"membrane_wall_contact", to_string(coupling.membrane_wall_contact)},
             {"max_range_m", coupling.wall.max_range_m},
-            {"min_range_over_d", coupling.wall.min_range_over_d},
             {"wall_stiffness_over_ks", coupling.wall.stiffness_over_ks},
             {"wall_stiffness_over_load", coupling.wall.stiffness_over_load},
             {"fluid_wall_range_over_d", coupling.fluid_wall_range_over_d},
@@ -66,11 +65,13 @@ nlohmann::json RunSummary::to_json() const {
           {"density_scale", density_scale},
           {"tau_s", tau_s},
           {"block_window_s", block_window_s},
+          {"window_displacement_m", window_displacement_m >= 0 ? nlohmann::json(window_displacement_m) : nlohmann::json(nullptr)},
           {"probe_t_s", probe_t_s >= 0 ? nlohmann::json(probe_t_s) : nlohmann::json(nullptr)},
           {"probe_dy_m", probe_dy_m},
           {"dt_s", dt_s},
           {"dt_limit", dt_limit},
           {"membrane_substeps", membrane_substeps},
+          {"steps_over_fluid_limit", steps_over_fluid_limit},
           {"implicit_viscosity_iterations", implicit_iterations},
           {"fluid_crossings", fluid_crossings},
           {"fluid_crossing_particles", fluid_crossing_particles},
@@ -87,6 +88,33 @@ nlohmann::json RunSummary::to_json() const {
           {"wall_repulsion_range_m", wall_range_m},
           {"wall_repulsion_stiffness_n_per_m", wall_stiffness_n_per_m},
           {"particle_steps_per_s", particle_steps_per_s}};
+}
+
+std::string undecided_reason(const RunSummary& s) {
+  if (s.outcome != Outcome::Undecided || s.trajectory.empty()) return "";
+  const TrajectorySample& last = s.trajectory.back();
+  char text[320];
+  if (last.x_max_m < s.x_taper_start_m) {
+    const double u = last.velocity_m_per_s.x(), gap = s.x_taper_start_m - last.x_max_m;
+    if (u > 0)
+      std::snprintf(text, sizeof text,
+                    "the cell's front is %.2f µm short of the taper, moving at %.3g µm/s: about %.2g s more to reach it",
+                    gap / kUm, u / kUm, gap / u);
+    else
+      std::snprintf(text, sizeof text, "the cell's front is %.2f µm short of the taper and not moving towards it",
+                    gap / kUm);
+  } else if (s.window_displacement_m >= 0) {
+    std::snprintf(text, sizeof text,
+                  "the cell's front is %.2f µm into the funnel; its centre moved %.3g µm over the last %.3g s window "
+                  "(stopped is at most %.3g µm)",
+                  (last.x_max_m - s.x_taper_start_m) / kUm, s.window_displacement_m / kUm, s.block_window_s,
+                  s.stop_displacement_m / kUm);
+  } else {
+    std::snprintf(text, sizeof text,
+                  "the cell's front is %.2f µm into the funnel; less than one %.3g s blocked window has passed",
+                  (last.x_max_m - s.x_taper_start_m) / kUm, s.block_window_s);
+  }
+  return text;
 }
 
 CellRun::CellRun(const Scene& scene, const RunOptions& options)
@@ -120,6 +148,7 @@ struct CellRun::Clock {
   long step = 0;
   RunSummary sum;
   std::map<std::string, long> limit_count;
+  double fluid_limit_sum_s = 0;  // Σ over the steps of the fluid's own step limit
   bool undecided = false;  // the last call stopped at its t_max without an outcome
 };
 
@@ -205,6 +234,9 @@ RunSummary CellRun::run(double t_max_factor, RunObserver* observer, double progr
     s0.dp_pa = scene_.dp_pa;
     s0.tau_s = tau;
     s0.block_window_s = c.window_s;
+    s0.x_taper_start_m = c.x_taper_start_m;
+    s0.x_tip_m = c.x_tip_m;
+    s0.stop_displacement_m = c.stop_displacement_m;
     s0.density_scale = scene_.fluid.density_scale;
     s0.sound_speed_m_per_s = fluid.settings().sound_speed_m_per_s;
     s0.plasma = sys.plasma;
@@ -328,6 +360,7 @@ RunSummary CellRun::run(double t_max_factor, RunObserver* observer, double progr
     // the fluid step too (MembraneSubstepper::outer_step_limit_s).
     const double dt_resonance = MembraneSubstepper::outer_step_limit_s(omega_mem);
     const double dt = std::min(lim.dt_s(), dt_resonance);
+    clock.fluid_limit_sum_s += lim.dt_s();
     ++limit_count[dt < lim.dt_s() ? "membrane_resonance" : lim.limiting()];
     sum.dt_s = dt;
     // Membrane: hydrodynamic force held, elastic + wall forces sub-stepped.
@@ -378,6 +411,8 @@ RunSummary CellRun::run(double t_max_factor, RunObserver* observer, double progr
   sum.barrier_face_side_disagreements += barrier.face_side_disagreements();
   sum.t_sim_s = t;
   sum.steps = step;
+  sum.window_displacement_m = detector.window_displacement_m();
+  if (t > 0) sum.steps_over_fluid_limit = clock.fluid_limit_sum_s / t;
   long best = -1;
   for (const auto& [name, count] : limit_count)
     if (count > best) {

@@ -69,11 +69,17 @@ struct RunSummary {
   double reynolds = 0, reynolds_physical = 0, mach = 0, capillary = 0;  // at the peak fluid velocity
   double max_velocity_m_per_s = 0, sound_speed_m_per_s = 0, density_scale = 1, tau_s = 0;
   double block_window_s = 0;  // the window of the blocked criterion (block_window_s())
+  double x_taper_start_m = 0, x_tip_m = 0;  // the funnel the outcome is judged in (OutcomeCriteria)
+  double stop_displacement_m = 0;           // at most this over the window is stopped
+  double window_displacement_m = -1;        // the centre's displacement over the last window (< 0: none yet)
   double probe_t_s = -1;      // when the rest-state probe moved the cell (< 0: it did not)
   double probe_dy_m = 0;      // the probe's sideways shift (signed)
   double dt_s = 0;           // last fluid step
   std::string dt_limit;      // criterion that set it most often
   int membrane_substeps = 0; // largest number of sub-steps per fluid step
+  // Steps taken over the steps the fluid's own limits would have needed for the same time: above 1
+  // where the membrane's fastest mode held dt (MembraneSubstepper::outer_step_limit_s).
+  double steps_over_fluid_limit = 1;
   int implicit_iterations = 0;  // most conjugate-gradient iterations of the cell's implicit viscous step
   // Wrong-side fluid particles (cytoplasm outside, plasma inside): the largest count at any fluid
   // step, and how many particles were on the wrong side at any step (crossing_tracker.hpp).
@@ -98,6 +104,9 @@ struct RunSummary {
 
   nlohmann::json to_json() const;  // without the trajectory
 };
+
+// Where an undecided run left the cell and what a verdict still needs, in words; "" after an outcome.
+std::string undecided_reason(const RunSummary& s);
 
 // Receives samples (and may write frames); all optional.
 class RunObserver {

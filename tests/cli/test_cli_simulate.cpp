@@ -53,6 +53,8 @@ TEST(SimulateCli, AnUndecidedRunGoesOnToTwiceItsTMaxAtEachRetryAsOneLongerRunWou
   EXPECT_EQ(retried["steps"], once["steps"]);
   EXPECT_EQ(retried["t_sim_s"], once["t_sim_s"]);
   EXPECT_EQ(retried["max_velocity_m_per_s"], once["max_velocity_m_per_s"]);
+  // The healthy membrane's fastest mode never holds the step, so no step is spent on it.
+  EXPECT_DOUBLE_EQ(once["steps_over_fluid_limit"].get<double>(), 1.0);
 }
 
 TEST(SimulateCli, AReynoldsBoundRunsAtTheDensityScaleThatHoldsItAtThatPressure) {

@@ -95,5 +95,30 @@ TEST(BlockWindow, FollowsTheMoreViscousFluid) {
   EXPECT_NEAR(block_window_s(s, o), 0.5 * n * tau_out, 1e-12 * tau_out);
 }
 
+// An undecided run says where the cell is and what a verdict still needs: on its way, the time
+// to the taper at its last speed; in the funnel, how far it moved over the last window.
+TEST(UndecidedReason, SaysHowFarTheCellIsFromAVerdict) {
+  RunSummary s;
+  s.outcome = Outcome::Undecided;
+  s.x_taper_start_m = 12e-6;
+  s.x_tip_m = 24e-6;
+  s.block_window_s = 0.47;
+  s.stop_displacement_m = 0.039e-6;
+  TrajectorySample on_its_way;
+  on_its_way.x_max_m = 9e-6;
+  on_its_way.velocity_m_per_s = Vec3(1.5e-6, 0, 0);
+  s.trajectory.push_back(on_its_way);
+  EXPECT_EQ(undecided_reason(s), "the cell's front is 3.00 µm short of the taper, moving at 1.5 µm/s: about 2 s more "
+                                 "to reach it");
+  TrajectorySample in_funnel;
+  in_funnel.x_max_m = 20.5e-6;
+  s.trajectory.push_back(in_funnel);
+  s.window_displacement_m = 0.31e-6;
+  EXPECT_EQ(undecided_reason(s), "the cell's front is 8.50 µm into the funnel; its centre moved 0.31 µm over the last "
+                                 "0.47 s window (stopped is at most 0.039 µm)");
+  s.outcome = Outcome::Blocked;
+  EXPECT_EQ(undecided_reason(s), "");
+}
+
 }  // namespace
 }  // namespace pcrit

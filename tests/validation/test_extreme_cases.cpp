@@ -91,6 +91,9 @@ TEST(ExtremeCases, ACoupledRunWithTheRealAreaModulusStaysQuiet) {
   ASSERT_TRUE(in) << r.output;
   const nlohmann::json s = nlohmann::json::parse(in);
   EXPECT_EQ(s.at("dt_limit"), "membrane_resonance");
+  // and says what the bound costs: more steps than the fluid's own limits would take.
+  EXPECT_GT(s.at("steps_over_fluid_limit").get<double>(), 1.5);
+  EXPECT_NE(r.output.find("cost: the membrane's fastest mode held the step"), std::string::npos) << r.output;
   EXPECT_LE(s.at("membrane_substeps").get<int>(), 2);
   EXPECT_LT(s.at("max_area_error").get<double>(), 1e-4);
   // The cell-free tip velocity at 25 Pa is a few mm/s; a resonating membrane reaches 0.2 m/s.
