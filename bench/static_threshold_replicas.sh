@@ -2,6 +2,7 @@
 # Static threshold (L-BFGS) with the cell's mesh in N orientations (`pcrit critical --replicas N`) against d/R0: the mesh's scatter and the replica mean.
 # Usage: bench/static_threshold_replicas.sh ["D1 D2 …"] [N] → docs/data/static_threshold_replicas.csv (one row per replica)
 # and docs/data/static_threshold_replica_means.csv (mean, sd, standard error, wall time); one thread, tol 1e-3, 2 Pa loading steps.
+# POINTS="T:w …", EXTRA (more options), CSV and MEANS (other files), PCRIT (another binary).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ds=${1:-"0.2 0.15 0.12 0.1"}
@@ -18,7 +19,7 @@ for d in $ds; do
     t=${p%%:*}; w=${p#*:}
     json=$out/t${t}_w${w}_d$d.json
     rm -f "$json"
-    OMP_NUM_THREADS=${OMP_NUM_THREADS:-1} ./build/pcrit critical --config data/scenes/wu2015.toml --method quasi-static \
+    OMP_NUM_THREADS=${OMP_NUM_THREADS:-1} "${PCRIT:-build/pcrit}" critical --config data/scenes/wu2015.toml --method quasi-static \
       --equilibrium-solver lbfgs --dp-step-pa 2 --tol 1e-3 --no-cache --t-um "$t" --w-um "$w" --d-over-r0 "$d" \
       --replicas "$n" ${EXTRA:-} --json "$json" 2> /dev/null | tail -1 ||
       echo "static_threshold_replicas: T $t, w $w, d $d: pcrit exited with status $?" >&2
