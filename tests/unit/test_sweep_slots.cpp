@@ -2,8 +2,10 @@
 // hands its point to another slot, the longest points go first, and the progress adds up.
 #include <gtest/gtest.h>
 
+#include <fcntl.h>
+#include <unistd.h>
+
 #include <csignal>
-#include <fstream>
 #include <set>
 
 #include "solver/critical/result_store.hpp"
@@ -55,13 +57,15 @@ TEST(SweepSlots, ForkedChildrenStoreWhatThisProcessStores) {
 }
 
 // A model whose first run anywhere kills its own process (as the kernel's OOM killer or a
-// segfault would): the marker file says whether that has happened.
+// segfault would): the marker file says whether that has happened. It is created exclusively, so
+// of two children that start at once only one dies (a test-then-write let both die).
 EvaluatorFactory dies_once_factory(const std::string& marker, Counter& n) {
   EvaluatorFactory f = standin_factory(n);
   auto inner = f.make;
   f.make = [inner, marker](const Scene& s) {
-    if (!std::ifstream(marker)) {
-      std::ofstream(marker) << "died\n";
+    const int fd = ::open(marker.c_str(), O_CREAT | O_EXCL | O_WRONLY, 0644);
+    if (fd >= 0) {
+      ::close(fd);
       std::raise(SIGKILL);
     }
     return inner(s);
