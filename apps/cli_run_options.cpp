@@ -83,6 +83,12 @@ void add_run_options(CLI::App* sub, RunOptions& r) {
       ->transform(CLI::CheckedTransformer(std::map<std::string, bool>{{"own", false}, {"fluid", true}}))
       ->default_str(r.coupling.membrane_pressure_from_fluid ? "fluid" : "own")
       ->group(g);
+  sub->add_option("--membrane-background-pressure", r.coupling.membrane_background_pressure,
+                  "on: the SPH background pressure acts in the membrane particles' pairs too; off: they take "
+                  "pressures relative to it, so a vertex by a wall it does not see is not pulled onto it")
+      ->transform(CLI::CheckedTransformer(std::map<std::string, bool>{{"on", true}, {"off", false}}))
+      ->default_str(r.coupling.membrane_background_pressure ? "on" : "off")
+      ->group(g);
   sub->add_option("--pressure-mach", r.coupling.pressure_mach,
                   "sound speed c ≥ √(ΔP/ρ)/Ma_p: the density varies by ≈ Ma_p² under ΔP (the scene's mach-max when lower) [1]")
       ->check(CLI::Range(1e-3, 0.3))->capture_default_str()->group(g);

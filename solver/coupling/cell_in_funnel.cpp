@@ -128,6 +128,7 @@ std::unique_ptr<CellInFunnel> build_cell_in_funnel(const Scene& scene, const Cou
   if (implicit_cell) settings.implicit_viscosity = sph::phase_bit(sph::Phase::Cytoplasm) | sph::phase_bit(sph::Phase::Membrane);
   settings.membrane_wall_pairs = o.membrane_wall_contact == MembraneWallContact::Sph;
   settings.membrane_pressure_from_fluid = o.membrane_pressure_from_fluid;
+  settings.membrane_background_pressure = o.membrane_background_pressure;
   // The coupled run keeps the uncapped mirror it was validated with: with the cap the coarse
   // 6 Pa run's peak Re rose from ≤ 0.1 to 0.112 (not understood; see docs/model.md).
   settings.max_mirror_ratio = std::numeric_limits<double>::infinity();

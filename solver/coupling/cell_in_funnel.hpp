@@ -37,6 +37,8 @@ struct CouplingOptions {
   // Membrane particles' pressure: their own equation of state (paper: they are SPH particles
   // like any other) or the surrounding fluid's (SphSettings::membrane_pressure_from_fluid).
   bool membrane_pressure_from_fluid = false;
+  // The SPH background pressure in the membrane's pairs (SphSettings::membrane_background_pressure).
+  bool membrane_background_pressure = true;
   // Fluid–wall safety repulsion (not in the paper): plasma squeezed between the cell and a
   // wall at T = 3 µm was pushed into the wall (guard particle_in_wall at d = 0.15 R0).
   // Range fluid_wall_range_over_d·d (below the lattice's own d/2 distance from

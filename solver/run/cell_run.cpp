@@ -46,6 +46,7 @@ nlohmann::json RunOptions::to_json() const {
             {"fluid_spring_floor_over_gs_r0", coupling.fluid_spring_floor_over_gs_r0},
             {"background_over_dp", coupling.background_over_dp},
             {"membrane_pressure", coupling.membrane_pressure_from_fluid ? "fluid" : "own"},
+            {"membrane_background_pressure", coupling.membrane_background_pressure},
             {"velocity_margin", coupling.velocity_margin},
             {"pressure_mach", coupling.pressure_mach}}}};
 }

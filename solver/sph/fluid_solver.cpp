@@ -209,6 +209,7 @@ struct PairRates {
   const std::uint32_t* nb;
   const double *x, *y, *z, *vx, *vy, *vz, *gvx, *gvy, *gvz;
   const double *vol, *rho, *pover, *mu;
+  const double* pover_rel;   // (p − p_b)/ρ²: what a pair with a membrane particle in it takes, or pover
   const std::int32_t* kind;  // Phase as int (a 32-bit gather)
   const double *grx, *gry, *grz;  // ∇ρ of the last evaluation (δ-SPH)
   double Lx, Ly, Lz, ix, iy, iz;
@@ -231,7 +232,8 @@ struct PairRates {
     const std::int32_t ki = kind[i];
     const double xi = x[i], yi = y[i], zi = z[i];
     const double vxi = vx[i], vyi = vy[i], vzi = vz[i];
-    const double rhoi = rho[i], pi_over = pover[i], mui = mu[i];
+    const double rhoi = rho[i], pi_over = pover[i], pi_rel = pover_rel[i], mui = mu[i];
+    constexpr std::int32_t kMembrane = static_cast<std::int32_t>(Phase::Membrane);
     const double visc_i = 2.0 * visc_norm / rhoi;
     const double keep_i = Split ? keep[i] : 1.0;
     // A membrane particle may not see the walls (SphSettings::membrane_wall_pairs).
@@ -251,7 +253,9 @@ struct PairRates {
       const double F = (wall ? wall_keep : 1.0) * c5 * t * t * t;  // (dW/dr)/r, zero beyond 2h
       const double vj = vol[j], rhoj = rho[j];
       // Momentum-conserving pressure gradient: −Σ m_j (p_i/ρ_i² + p_j/ρ_j²) ∇_i W_ij.
-      const double fp = -vj * rhoj * (pi_over + pover[j]) * F;
+      // Pairs with a membrane particle in them may leave out the background pressure (pover_rel).
+      const bool rel = ki == kMembrane || kj == kMembrane;
+      const double fp = -vj * rhoj * (rel ? pi_rel + pover_rel[j] : pi_over + pover[j]) * F;
       // Morris et al. (1997) viscosity, m_j 2μ_ij/(ρ_i ρ_j) = V_j 2μ_ij/ρ_i, with the harmonic mean
       // μ_ij = 2μ_iμ_j/(μ_i+μ_j) between phases; a wall takes the viscosity of the fluid it touches.
       const double muj = wall ? mui : mu[j];
@@ -309,19 +313,23 @@ void FluidSolver::compute_rates() {
   const std::size_t n = p_.size();
   const bool diffuse = s_.density_diffusion > 0;
   vol_.resize(n), pover_.resize(n), kind_.resize(n);
+  const bool relative = !s_.membrane_background_pressure;
+  if (relative) pover_rel_.resize(n);
   const double* __restrict m = p_.mass_kg.data();
   const double* __restrict rho = p_.rho_kg_per_m3.data();
   const double* __restrict pr = p_.p_pa.data();
+  const double pb = s_.background_pressure_pa;
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     vol_[i] = m[i] / rho[i];
     pover_[i] = pr[i] / (rho[i] * rho[i]);
+    if (relative) pover_rel_[i] = (pr[i] - pb) / (rho[i] * rho[i]);
     kind_[i] = static_cast<std::int32_t>(p_.phase[i]);
   }
   PairRates pr_{nl_.offsets().data(), nl_.neighbours().data(),
                 p_.x.data(), p_.y.data(), p_.z.data(), p_.vx.data(), p_.vy.data(), p_.vz.data(),
                 p_.gvx.data(), p_.gvy.data(), p_.gvz.data(),
-                vol_.data(), rho, pover_.data(), p_.mu_pa_s.data(), kind_.data(),
+                vol_.data(), rho, pover_.data(), p_.mu_pa_s.data(), relative ? pover_rel_.data() : pover_.data(), kind_.data(),
                 p_.grad_rho_x.data(), p_.grad_rho_y.data(), p_.grad_rho_z.data(),
                 domain_.period(0), domain_.period(1), domain_.period(2),
                 domain_.inv_period(0), domain_.inv_period(1), domain_.inv_period(2),

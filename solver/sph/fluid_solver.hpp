@@ -73,6 +73,11 @@ struct SphSettings {
   // without a compressibility of its own (which acts as a spurious surface tension when
   // the sheet stretches).
   bool membrane_pressure_from_fluid = false;
+  // When false, a pair with a membrane particle in it takes its pressures relative to the
+  // background p_b. p_b only regularises the fluid's particle order; where a membrane particle
+  // does not see the walls (membrane_wall_pairs false), its kernel support is one-sided there and
+  // p_b + p pulled it onto the wall with ≈ 2 (p_b + p) d² a vertex, an adhesion no fluid exerts.
+  bool membrane_background_pressure = true;
   // Phases whose viscous term is stepped implicitly (ImplicitViscosity); 0: all explicit. The
   // viscous step limit then holds only for the explicit particles and their pairs.
   PhaseMask implicit_viscosity = 0;
@@ -151,7 +156,7 @@ class FluidSolver {
   double visc_norm_ = 1.0;
   // Work arrays of compute_rates: per-particle factors of the pair terms, and the buffer the
   // new ∇ρ is written to (Particles::grad_rho_* holds the one read).
-  std::vector<double> vol_, pover_;
+  std::vector<double> vol_, pover_, pover_rel_;
   std::vector<std::int32_t> kind_;
   std::vector<double> next_grx_, next_gry_, next_grz_;
   std::vector<double> wall_dist_;  // |sdf|: depth of walls (fixed), distance of fluid (per step)

@@ -246,6 +246,63 @@ TEST(SphSolver, MembraneWallPairsCanBeLeftToTheRepulsion) {
   EXPECT_TRUE(plasma_on.isApprox(mem_on, 1e-12));  // same configuration, same force, when the pairs are on
 }
 
+// A sheet of membrane particles on a slab of plasma with nothing above it: the sheet's kernel
+// support is one-sided, as a membrane vertex's is by a wall it does not see. In a still fluid at
+// the background pressure p_b the sheet is pulled into the empty side by p_b alone; with the
+// membrane's pairs relative to p_b (membrane_background_pressure false) it feels nothing. With
+// the densities perturbed, leaving p_b out of the membrane's pairs gives the membrane exactly what
+// p_b = 0 gives, and the pair forces stay antisymmetric.
+TEST(SphSolver, TheBackgroundPressureCanBeLeftOutOfTheMembranesPairs) {
+  const double d = 1e-6, m = 1e-15, rho0 = 1000;
+  Domain dom;
+  dom.lo_m = Vec3::Zero();
+  dom.hi_m = Vec3(10 * d, 10 * d, 20 * d);
+  dom.periodic = {true, true, false};
+  auto rates = [&](double pb, bool membrane_pb, double jitter) {
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> u(-1, 1);
+    Particles p;
+    for (int i = 0; i < 10; ++i)
+      for (int j = 0; j < 10; ++j)
+        for (int k = 0; k < 6; ++k)
+          p.add(d * Vec3(i + 0.5, j + 0.5, k + 5.5), Vec3::Zero(), m, rho0 * (1 + jitter * u(rng)), 1.2e-3,
+                k == 5 ? Phase::Membrane : Phase::Plasma);
+    SphSettings s;
+    s.h_m = 1.3 * d;
+    s.rho0_kg_per_m3 = rho0;
+    s.sound_speed_m_per_s = 1.0;
+    s.background_pressure_pa = pb;
+    s.membrane_background_pressure = membrane_pb;
+    FluidSolver f(dom, std::move(p), s);
+    f.update_neighbours();
+    f.equation_of_state();
+    f.compute_rates();
+    return f.particles();
+  };
+  const auto sheet_az = [](const Particles& q) {
+    double sum = 0;
+    for (std::size_t i = 0; i < q.size(); ++i)
+      if (q.phase[i] == Phase::Membrane) sum += q.az[i];
+    return sum;
+  };
+  EXPECT_GT(sheet_az(rates(10.0, true, 0.0)), 0.0);  // pulled up, into the empty side
+  const Particles still = rates(10.0, false, 0.0);
+  for (std::size_t i = 0; i < still.size(); ++i)
+    if (still.phase[i] == Phase::Membrane) EXPECT_EQ(still.az[i], 0.0) << i;
+  const Particles off = rates(10.0, false, 0.01), zero = rates(0.0, true, 0.01);
+  Vec3 momentum = Vec3::Zero();
+  double scale = 0;
+  for (std::size_t i = 0; i < off.size(); ++i) {
+    const Vec3 a(off.ax[i], off.ay[i], off.az[i]);
+    momentum += off.mass_kg[i] * a;
+    scale += off.mass_kg[i] * a.norm();
+    if (off.phase[i] != Phase::Membrane) continue;
+    const Vec3 b(zero.ax[i], zero.ay[i], zero.az[i]);
+    EXPECT_TRUE(a.isApprox(b, 1e-9)) << i << ": " << a.transpose() << " against " << b.transpose();
+  }
+  EXPECT_LT(momentum.norm(), 1e-12 * scale);
+}
+
 // The δ-SPH density diffusion (Antuono et al. 2010) on a disordered packing: zero for a linear
 // density field (the kernel-corrected gradient makes it so), a one-particle bump decays, and the
 // pair sums are antisymmetric (Σ V_i dρ_i/dt = 0).
