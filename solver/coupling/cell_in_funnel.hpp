@@ -38,7 +38,9 @@ struct CouplingOptions {
   // like any other) or the surrounding fluid's (SphSettings::membrane_pressure_from_fluid).
   bool membrane_pressure_from_fluid = false;
   // The SPH background pressure in the membrane's pairs (SphSettings::membrane_background_pressure).
-  bool membrane_background_pressure = true;
+  // Off: by the walls it acted as an adhesion and moved the coupled ΔP_c from (8.2, 9.1) Pa to
+  // (6.4, 7.3) Pa at d = 0.3 R0, the static threshold there being 9.15 Pa (docs/results.md).
+  bool membrane_background_pressure = false;
   // Fluid–wall safety repulsion (not in the paper): plasma squeezed between the cell and a
   // wall at T = 3 µm was pushed into the wall (guard particle_in_wall at d = 0.15 R0).
   // Range fluid_wall_range_over_d·d (below the lattice's own d/2 distance from
