@@ -42,7 +42,7 @@ cases=(
   "t_4.0|--t-um 4.0|"
   "taper_3um|--l2-um 3|"
   "taper_30um|--l2-um 30 --taper-angle-deg 8|"
-  "w_1.0_area|--w-um 1.0|"
+  "w_1.0_area|--w-um 1.0|72"  # 1.25 × the ΔP where the static push refuses it (volume_drift)
   "dp_0.1||0.1"
   "dp_100||100"
 )
