@@ -236,7 +236,6 @@ RunSummary CellRun::run(double t_max_factor, RunObserver* observer, double progr
     s0.tau_s = tau;
     s0.block_window_s = c.window_s;
     s0.x_taper_start_m = c.x_taper_start_m;
-    s0.x_tip_m = c.x_tip_m;
     s0.stop_displacement_m = c.stop_displacement_m;
     s0.density_scale = scene_.fluid.density_scale;
     s0.sound_speed_m_per_s = fluid.settings().sound_speed_m_per_s;

@@ -69,7 +69,7 @@ struct RunSummary {
   double reynolds = 0, reynolds_physical = 0, mach = 0, capillary = 0;  // at the peak fluid velocity
   double max_velocity_m_per_s = 0, sound_speed_m_per_s = 0, density_scale = 1, tau_s = 0;
   double block_window_s = 0;  // the window of the blocked criterion (block_window_s())
-  double x_taper_start_m = 0, x_tip_m = 0;  // the funnel the outcome is judged in (OutcomeCriteria)
+  double x_taper_start_m = 0;               // where the funnel the outcome is judged in begins
   double stop_displacement_m = 0;           // at most this over the window is stopped
   double window_displacement_m = -1;        // the centre's displacement over the last window (< 0: none yet)
   double probe_t_s = -1;      // when the rest-state probe moved the cell (< 0: it did not)

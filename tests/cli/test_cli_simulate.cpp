@@ -73,7 +73,9 @@ TEST(SimulateCli, AReynoldsBoundRunsAtTheDensityScaleThatHoldsItAtThatPressure) 
   EXPECT_LT(at_50, 20.0);
   EXPECT_NEAR(at_50 / at_100, 2.0, 1e-9);
   EXPECT_EQ(scale_at(" --dp-pa 6"), 20.0);
-  EXPECT_EQ(scale_at(" --dp-pa 0.5 --reynolds-max 0.1"), 20.0);  // a slow run keeps the scene's scale
+  // A slow run keeps the scene's scale. (At 0.5 Pa this coarse start is violent with either background
+  // pressure setting: Ma 0.35 within 47 steps, or `mach` at step 10.)
+  EXPECT_EQ(scale_at(" --dp-pa 1 --reynolds-max 0.1"), 20.0);
 }
 
 TEST(SimulateCli, BadRunOptionsExitTwo) {

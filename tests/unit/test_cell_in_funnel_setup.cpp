@@ -82,7 +82,7 @@ TEST(CellInFunnelSetup, RepulsionRangeIsTheSameInThinAndThickChannels) {
     EXPECT_DOUBLE_EQ(build_cell_in_funnel(s, CouplingOptions{})->wall.range_m, 0.1e-6) << "T = " << t_um;
   }
   EXPECT_DOUBLE_EQ(MembraneWallRule{}.range_m(0.08e-6), 0.08e-6);
-  // A film asked for far below d is the film taken (it was once raised to 0.05 d in silence).
+  // A film asked for far below d is the film taken, not raised to a floor.
   MembraneWallRule thin;
   thin.max_range_m = 0.01e-6;
   EXPECT_DOUBLE_EQ(thin.range_m(1.17e-6), 0.01e-6);

@@ -101,7 +101,6 @@ TEST(UndecidedReason, SaysHowFarTheCellIsFromAVerdict) {
   RunSummary s;
   s.outcome = Outcome::Undecided;
   s.x_taper_start_m = 12e-6;
-  s.x_tip_m = 24e-6;
   s.block_window_s = 0.47;
   s.stop_displacement_m = 0.039e-6;
   TrajectorySample on_its_way;

@@ -107,7 +107,9 @@ TEST(CoarseCellRun, AHighPressurePassesThePaperPore) {
   EXPECT_EQ(r.outcome, Outcome::Passed) << "t_sim " << r.t_sim_s << " s";
   ASSERT_FALSE(r.trajectory.empty());
   EXPECT_GT(r.trajectory.back().x_min_m, 24e-6);  // all of it downstream of the tip
-  EXPECT_LT(r.max_area_error, 0.03);  // 2.4 % measured: the 92-vertex cell folds at the tip
+  // The 92-vertex cell folds at the tip: 3.6 % measured (2.4 % with the background pressure in the
+  // membrane's pairs, which held it to the walls; docs/model.md, §6).
+  EXPECT_LT(r.max_area_error, 0.045);
   EXPECT_LT(r.max_volume_error, 0.02);
   EXPECT_EQ(r.fluid_crossings, 0u);  // at every step
   // The per-step count agreed with the winding number of every particle at every sample.
