@@ -8,7 +8,8 @@
 #   crossings, the density scale.
 # Both at D (default 0.3 R0), one thread each, one case after the other. Resumable: a case already in
 # the CSV is not run again. Writes docs/data/extreme_cases.csv; the runs' JSON go to $OUT. CASES="a b"
-# runs only the cases named (two such lists, each into its own CSV, use both cores). STATIC_ONLY=1
+# runs only the cases named (two such lists, each into its own CSV, use both cores); SIM_EXTRA adds options
+# to the coupled runs (the table's: SIM_EXTRA="--membrane-background-pressure on"). STATIC_ONLY=1
 # runs the static threshold alone (then name another CSV).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -89,7 +90,7 @@ PY
   t0=$(date +%s.%N)
   set +e
   "$PCRIT" simulate --config data/scenes/wu2015.toml --d-over-r0 "$D" --dp-pa "$dp" --t-max-s "$T_MAX" --undecided-retries "$RETRIES" \
-    --reynolds-max "$RE_MAX" "${a[@]}" \
+    --reynolds-max "$RE_MAX" "${a[@]}" ${SIM_EXTRA:-} \
     --json "$sim" > "$OUT/$name.simulate.log" 2>&1
   sim_exit=$?
   set -e
