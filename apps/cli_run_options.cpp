@@ -77,18 +77,20 @@ void add_run_options(CLI::App* sub, RunOptions& r) {
   sub->add_option("--barrier-range-over-d", r.coupling.barrier_range_over_d,
                   "fluid–membrane barrier range [d] (0: off; keeps plasma out of and cytoplasm in the cell)")
       ->check(CLI::Range(0.0, 0.5))->capture_default_str()->group(g);
-  sub->add_option("--membrane-pressure", r.coupling.membrane_pressure_from_fluid,
-                  "own: membrane particles have their own equation of state; fluid: they take the surrounding "
-                  "fluid's pressure")
-      ->transform(CLI::CheckedTransformer(std::map<std::string, bool>{{"own", false}, {"fluid", true}}))
-      ->default_str(r.coupling.membrane_pressure_from_fluid ? "fluid" : "own")
-      ->group(g);
-  sub->add_option("--membrane-background-pressure", r.coupling.membrane_background_pressure,
-                  "on: the SPH background pressure acts in the membrane particles' pairs too; off: they take "
-                  "pressures relative to it, so a vertex by a wall it does not see is not pulled onto it")
-      ->transform(CLI::CheckedTransformer(std::map<std::string, bool>{{"on", true}, {"off", false}}))
-      ->default_str(r.coupling.membrane_background_pressure ? "on" : "off")
-      ->group(g);
+  // A switch spelled by two words, the one for false first.
+  const auto two_words = [&](const char* name, bool& value, const char* if_false, const char* if_true,
+                             const char* help) {
+    sub->add_option(name, value, help)
+        ->transform(CLI::CheckedTransformer(std::map<std::string, bool>{{if_false, false}, {if_true, true}}))
+        ->default_str(value ? if_true : if_false)
+        ->group(g);
+  };
+  two_words("--membrane-pressure", r.coupling.membrane_pressure_from_fluid, "own", "fluid",
+            "own: membrane particles have their own equation of state; fluid: they take the surrounding "
+            "fluid's pressure");
+  two_words("--membrane-background-pressure", r.coupling.membrane_background_pressure, "off", "on",
+            "on: the SPH background pressure acts in the membrane particles' pairs too; off: they take "
+            "pressures relative to it, so a vertex by a wall it does not see is not pulled onto it");
   sub->add_option("--pressure-mach", r.coupling.pressure_mach,
                   "sound speed c ≥ √(ΔP/ρ)/Ma_p: the density varies by ≈ Ma_p² under ΔP (the scene's mach-max when lower) [1]")
       ->check(CLI::Range(1e-3, 0.3))->capture_default_str()->group(g);
