@@ -44,7 +44,7 @@ cases=(
   "taper_3um|--l2-um 3|"
   "taper_30um|--l2-um 30 --taper-angle-deg 8|"
   "w_1.0_area|--w-um 1.0|72"  # 1.25 × the ΔP where the static push refuses it (volume_drift)
-  "dp_0.1||0.1"
+  "dp_0.1|--density-scale 200|0.1"  # Re ≤ 0.024 at S 200 (the viscous dt limit ∝ S): the seconds a verdict needs
   "dp_100||100"
 )
 for c in "${cases[@]}"; do
