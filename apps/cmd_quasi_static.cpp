@@ -38,10 +38,10 @@ Command register_quasi_static(CLI::App& app) {
   auto* sub = app.add_subcommand(
       "quasi-static",
       "ΔP_c of the membrane alone (no fluid): the cell is pushed by a pressure step ΔP across its seal with the "
-      "side walls and brought to equilibrium (FIRE) at each ΔP, raised in steps from the equilibrium below; ΔP_c "
+      "side walls and brought to equilibrium (L-BFGS by default, or FIRE: --equilibrium-solver) at each ΔP, raised in steps from the equilibrium below; ΔP_c "
       "by the same bisection as `critical`. `critical --method quasi-static` gives the same number; this command "
       "adds every relaxed state (front, rear, seal, energies) and the highest blocked shape "
-      "(docs/model.md, Quasi-static push).");
+      "(docs/model.md, §8).");
   auto scene = std::make_shared<Scene>();
   auto json_path = std::make_shared<std::string>();
   auto vtk_path = std::make_shared<std::string>();
