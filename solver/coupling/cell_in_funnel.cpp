@@ -107,6 +107,8 @@ std::unique_ptr<CellInFunnel> build_cell_in_funnel(const Scene& scene, const Cou
   }
   for (const auto& r : seeded.wall) p.add(r, Vec3::Zero(), m_fluid, rho0, mu_out, sph::Phase::Wall);
   sys->walls = seeded.wall.size();
+  sys->cytoplasm_volume_ratio =
+      m_fluid / rho0 * static_cast<double>(sys->cytoplasm) / sys->membrane.volume_m3(sys->x_m);
 
   // Wall repulsion (see CouplingOptions).
   sys->wall.range_m = o.wall.range_m(d);
@@ -146,6 +148,18 @@ void set_driving_pressure(CellInFunnel& sys, const MembraneParams& membrane, con
   sys.barrier.stiffness_n_per_m = std::max(o.barrier_stiffness_over_load * dp_pa, floor_pa) * d;
   sys.fluid->set_body_accel(Vec3(sys.g_m_per_s2, 0, 0));
   sys.fluid->set_background_pressure(o.background_over_dp * dp_pa);
+}
+
+void hold_cytoplasm_to_enclosed_volume(CellInFunnel& sys, double fraction) {
+  sph::Particles& p = sys.fluid->particles();
+  double volume = 0;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (p.phase[i] == sph::Phase::Cytoplasm) volume += p.mass_kg[i] / p.rho_kg_per_m3[i];
+  const double target = sys.cytoplasm_volume_ratio * sys.membrane.volume_m3(sys.x_m);
+  if (!(volume > 0 && target > 0)) return;
+  const double factor = std::pow(volume / target, fraction);
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (p.phase[i] == sph::Phase::Cytoplasm) p.rho_kg_per_m3[i] *= factor;
 }
 
 void shift_cell(CellInFunnel& sys, const Vec3& delta_m) {

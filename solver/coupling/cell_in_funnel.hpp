@@ -41,6 +41,14 @@ struct CouplingOptions {
   // Off: by the walls it acted as an adhesion and moved the coupled ΔP_c from (8.2, 9.1) Pa to
   // (6.4, 7.3) Pa at d = 0.3 R0, the static threshold there being 9.15 Pa (docs/results.md).
   bool membrane_background_pressure = false;
+  // The cytoplasm's density: by continuity alone (false), or rescaled after every step so that its
+  // SPH volume Σ m/ρ keeps its start ratio to the volume the membrane encloses (true). By continuity
+  // the coarse cell's cytoplasm drifted 3.6 % denser while it entered the funnel, its enclosed
+  // volume held to 0.4 %: a pressure of 7.8 ΔP that no compression of the cell carries
+  // (docs/results.md, "The rounded tip at d = 0.3 R0"). The gap is relaxed over τ = μ_out R0/G_s, not
+  // closed at every step: closed at once, it ties the cytoplasm's pressure to the enclosed volume with
+  // c²ρ0 and no lag, and the coarse cell shook itself apart within 0.015 s (strain 1.0).
+  bool cytoplasm_density_from_volume = false;
   // Fluid–wall safety repulsion (not in the paper): plasma squeezed between the cell and a
   // wall at T = 3 µm was pushed into the wall (guard particle_in_wall at d = 0.15 R0).
   // Range fluid_wall_range_over_d·d (below the lattice's own d/2 distance from
@@ -91,6 +99,7 @@ struct CellInFunnelState {
   std::vector<double> mass_kg;           // membrane particle masses
   double spacing_m = 0, h_m = 0, rho0_kg_per_m3 = 0, g_m_per_s2 = 0, u_estimate_m_per_s = 0;
   std::size_t plasma = 0, cytoplasm = 0, walls = 0;
+  double cytoplasm_volume_ratio = 0;     // Σ_cytoplasm m/ρ0 over the enclosed volume, at the start
 
   CellInFunnelState(const Funnel& f, const MembraneModel& m) : funnel(f), membrane(m) {}
 };
@@ -113,6 +122,11 @@ std::unique_ptr<CellInFunnel> build_cell_in_funnel(const Scene& scene, const Cou
 // ΔP-dependent repulsion stiffnesses. Used at build time and when a warm start changes ΔP.
 void set_driving_pressure(CellInFunnel& sys, const MembraneParams& membrane, const CouplingOptions& options,
                           double dp_pa);
+
+// Relaxes the cytoplasm's densities, all by one factor, towards Σ m/ρ over it = cytoplasm_volume_ratio ×
+// the membrane's enclosed volume (CouplingOptions::cytoplasm_density_from_volume): the factor that
+// would close the gap, raised to `fraction` (dt over the relaxation time). Mass is untouched.
+void hold_cytoplasm_to_enclosed_volume(CellInFunnel& sys, double fraction);
 
 // Moves the cell rigidly by `delta_m`: its membrane particles and the cytoplasm, velocities kept;
 // the plasma stays. The probe of a resting cell (RunOptions::block_probe_m) uses it.

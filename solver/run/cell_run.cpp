@@ -47,6 +47,7 @@ nlohmann::json RunOptions::to_json() const {
             {"background_over_dp", coupling.background_over_dp},
             {"membrane_pressure", coupling.membrane_pressure_from_fluid ? "fluid" : "own"},
             {"membrane_background_pressure", coupling.membrane_background_pressure},
+            {"cytoplasm_density", coupling.cytoplasm_density_from_volume ? "enclosed-volume" : "continuity"},
             {"velocity_margin", coupling.velocity_margin},
             {"pressure_mach", coupling.pressure_mach}}}};
 }
@@ -383,6 +384,7 @@ RunSummary CellRun::run(double t_max_factor, RunObserver* observer, double progr
         p.vx[i] = sys.v_m[v].x(), p.vy[i] = sys.v_m[v].y(), p.vz[i] = sys.v_m[v].z();
       }
     fluid.integrate(dt, sph::kFluidPhases);
+    if (opt_.coupling.cytoplasm_density_from_volume) hold_cytoplasm_to_enclosed_volume(sys, std::min(1.0, dt / tau));
     sum.implicit_iterations = std::max(sum.implicit_iterations, fluid.implicit_solve().iterations);
     for (std::size_t v = 0; v < nv; ++v) {
       const std::size_t i = p.index_of_id[sys.vertex_id[v]];

@@ -170,5 +170,48 @@ TEST(CellInFunnelSetup, ShiftMovesTheCellAndItsCytoplasmOnly) {
   EXPECT_EQ(count_crossings(sys->membrane.mesh(), sys->x_m, p, sys->funnel.length_m()), 0u);
 }
 
+// The cytoplasm held to the enclosed volume: at the start its SPH volume is the recorded ratio of the
+// enclosed one; a drifted density is pulled back by the fraction asked (in the logarithm), by one
+// factor for every cytoplasm particle, and no other particle, no mass and no membrane vertex moves.
+TEST(CellInFunnelSetup, TheCytoplasmIsHeldToTheVolumeTheMembraneEncloses) {
+  Scene s;
+  s.d_over_r0 = 0.3;
+  const auto sys = build_cell_in_funnel(s, CouplingOptions{});
+  sph::Particles& p = sys->fluid->particles();
+  const auto cytoplasm_volume = [&] {
+    double v = 0;
+    for (std::size_t i = 0; i < p.size(); ++i)
+      if (p.phase[i] == sph::Phase::Cytoplasm) v += p.mass_kg[i] / p.rho_kg_per_m3[i];
+    return v;
+  };
+  const double enclosed = sys->membrane.volume_m3(sys->x_m);
+  ASSERT_GT(sys->cytoplasm_volume_ratio, 0.0);
+  EXPECT_NEAR(cytoplasm_volume() / (sys->cytoplasm_volume_ratio * enclosed), 1.0, 1e-12);
+  // Drift: every cytoplasm particle 3.6 % denser, one of them 1 % more (the spread must survive).
+  std::size_t first = p.size();
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (p.phase[i] == sph::Phase::Cytoplasm) {
+      p.rho_kg_per_m3[i] *= 1.036;
+      if (first == p.size()) first = i, p.rho_kg_per_m3[i] *= 1.01;
+    }
+  const std::vector<double> before = p.rho_kg_per_m3, mass = p.mass_kg;
+  const Vec3List x = sys->x_m;
+  const double gap = std::log(cytoplasm_volume() / (sys->cytoplasm_volume_ratio * enclosed));
+  hold_cytoplasm_to_enclosed_volume(*sys, 0.25);
+  EXPECT_NEAR(std::log(cytoplasm_volume() / (sys->cytoplasm_volume_ratio * enclosed)), 0.75 * gap, 1e-12);
+  const double factor = p.rho_kg_per_m3[first] / before[first];
+  EXPECT_LT(factor, 1.0);
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    EXPECT_EQ(p.mass_kg[i], mass[i]);
+    if (p.phase[i] == sph::Phase::Cytoplasm)
+      EXPECT_NEAR(p.rho_kg_per_m3[i] / before[i], factor, 1e-14);
+    else
+      EXPECT_EQ(p.rho_kg_per_m3[i], before[i]);
+  }
+  EXPECT_EQ(sys->x_m, x);
+  hold_cytoplasm_to_enclosed_volume(*sys, 1.0);
+  EXPECT_NEAR(cytoplasm_volume() / (sys->cytoplasm_volume_ratio * enclosed), 1.0, 1e-12);
+}
+
 }  // namespace
 }  // namespace pcrit
