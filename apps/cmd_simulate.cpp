@@ -4,6 +4,7 @@
 #include "apps/cli_common.hpp"
 #include "solver/critical/bisection.hpp"
 #include "solver/critical/coupled_evaluator.hpp"
+#include "solver/quasistatic/quasi_static_push.hpp"
 #include "solver/run/run_output.hpp"
 #include "solver/scene/scene_fields.hpp"
 #include "solver/scene/scene_json.hpp"
@@ -14,6 +15,29 @@ namespace {
 constexpr double kStokesReynoldsMax = 0.1;           // the density scale's bound (scene key density-scale)
 constexpr double kWeakCompressibilityMachMax = 0.1;  // density errors ~Ma² ≤ 1 %
 constexpr double kCostlyStepFactor = 1.5;            // more steps than this × the fluid's own: said
+// The static equilibrium the cell holds at the scene's ΔP, reached in 2 Pa loading steps from the
+// unloaded cell at the taper, or the highest one below it that holds; it becomes the coupled run's
+// start shape. Returns the ΔP of that equilibrium (0: none held, the cell starts at the taper).
+double start_at_static_equilibrium(const Scene& scene, RunOptions& run) {
+  QuasiStaticOptions o;
+  o.wall = run.coupling.wall;
+  o.dp_step_pa = 2.0;
+  const QuasiStaticPush push(scene, o);
+  Vec3List x = push.start_m();
+  double held = 0;
+  for (double dp = std::min(o.dp_step_pa, scene.dp_pa);; dp = std::min(dp + o.dp_step_pa, scene.dp_pa)) {
+    const QuasiStaticState st = push.solve(dp, x);
+    if (st.outcome != QuasiStaticOutcome::Blocked) break;
+    x = st.x_m;
+    held = dp;
+    if (dp >= scene.dp_pa) break;
+  }
+  double front = -1e300;
+  for (const auto& q : x) front = std::max(front, q.x());
+  std::cerr << "pcrit: start: the static equilibrium at " << held << " Pa (front " << front * 1e6 << " µm)\n";
+  run.coupling.start_x_m = x;
+  return held;
+}
 }  // namespace
 
 Command register_simulate(CLI::App& app) {
@@ -31,6 +55,7 @@ Command register_simulate(CLI::App& app) {
   auto vtk_every = std::make_shared<int>(0);
   auto retries = std::make_shared<int>(BisectionOptions{}.undecided_retries);
   auto reynolds_max = std::make_shared<double>(0.0);
+  auto start_static = std::make_shared<bool>(false);
   add_scene_options(sub, scene);
   add_run_options(sub, *run);
   add_json_option(sub, *json_path);
@@ -41,6 +66,13 @@ Command register_simulate(CLI::App& app) {
                   "bisection does): the blocked window can be longer than t_max (100 τ_cell = 0.47 s on the default "
                   "scene)")
       ->check(CLI::Range(0, 5))->capture_default_str()->group("Run");
+  sub->add_option("--start", *start_static,
+                  "relaxed: the cell starts flat in the chamber (the paper's); static: at the static equilibrium at "
+                  "--dp-pa (or the highest below it that holds), reached in 2 Pa loading steps (docs/model.md, §8), "
+                  "with the fluid seeded around it at rest")
+      ->transform(CLI::CheckedTransformer(std::map<std::string, bool>{{"relaxed", false}, {"static", true}}))
+      ->default_str("relaxed")
+      ->group("Run");
   sub->add_option("--reynolds-max", *reynolds_max,
                   "run at the density scale whose estimated Re (at twice the cell-free funnel's peak velocity at the "
                   "tip) is this at --dp-pa, at most the scene's --density-scale and at least 1, as `critical` "
@@ -51,6 +83,8 @@ Command register_simulate(CLI::App& app) {
             if (*reynolds_max > 0)
               scene->fluid.density_scale =
                   density_scale_for_reynolds(*scene, scene->dp_pa, *reynolds_max, run->coupling.velocity_margin);
+            double start_dp_pa = 0;
+            if (*start_static) start_dp_pa = start_at_static_equilibrium(*scene, *run);
             CellRun cell(*scene, *run);
             std::unique_ptr<RunOutputWriter> writer;
             if (!out_dir->empty()) writer = std::make_unique<RunOutputWriter>(*out_dir, *vtk_every);
@@ -71,6 +105,8 @@ Command register_simulate(CLI::App& app) {
             j["scene"] = scene_to_json(*scene);
             j["run_options"] = run->to_json();
             j["t_max_reached_s"] = factor * run->t_max_s;
+            j["start"] = *start_static ? nlohmann::json{{"shape", "static"}, {"dp_pa", start_dp_pa}}
+                                       : nlohmann::json{{"shape", "relaxed"}};
             write_json(*json_path, j);
             std::cout << "outcome " << to_string(s.outcome) << " at t = " << s.t_sim_s << " s after " << s.steps
                       << " steps (" << s.wall_s << " s wall); Re = " << s.reynolds << ", Ma = " << s.mach

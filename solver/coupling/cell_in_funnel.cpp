@@ -46,8 +46,17 @@ std::unique_ptr<CellInFunnel> build_cell_in_funnel(const Scene& scene, const Cou
   // own energy: with the paper's flat bending reference the Evans–Fung mesh is not one (the
   // rim grows by 3 %, docs/model.md, Membrane), and relaxing inside the fluid would be the
   // first part of every run.
-  const Vec3 centre(funnel.chamber_centre_x_m(), o.cell_offset_y_m, 0.0);
-  sys->x_m = start_shape_m(sys->membrane, scene.cell_turn_deg, centre);
+  Vec3 centre(funnel.chamber_centre_x_m(), o.cell_offset_y_m, 0.0);
+  if (o.start_x_m.empty()) {
+    sys->x_m = start_shape_m(sys->membrane, scene.cell_turn_deg, centre);
+  } else {
+    if (o.start_x_m.size() != mesh.rest_vertices_m.size())
+      throw InputError("start shape: " + std::to_string(o.start_x_m.size()) + " vertices, the scene's mesh has " +
+                       std::to_string(mesh.rest_vertices_m.size()));
+    sys->x_m = o.start_x_m;
+    centre = Vec3::Zero();
+    for (const auto& q : sys->x_m) centre += q / static_cast<double>(sys->x_m.size());
+  }
   double z_lo = 0, z_hi = 0, r_max = 0;
   for (const auto& q : sys->x_m) {
     z_lo = std::min(z_lo, q.z());
@@ -56,7 +65,7 @@ std::unique_ptr<CellInFunnel> build_cell_in_funnel(const Scene& scene, const Cou
   }
   // The offset cell must start clear of the side walls by one spacing (no wall force at t = 0).
   const double max_offset = 0.5 * funnel.chamber_width_m() - r_max - d;
-  if (!(std::abs(o.cell_offset_y_m) <= max_offset)) {
+  if (o.start_x_m.empty() && !(std::abs(o.cell_offset_y_m) <= max_offset)) {
     char buf[200];
     std::snprintf(buf, sizeof buf, "cell_offset_y_um = %g is out of range: |offset| <= %.3g µm (chamber half-width "
                   "minus the cell's radius and one spacing)", o.cell_offset_y_m * 1e6, std::max(0.0, max_offset) * 1e6);

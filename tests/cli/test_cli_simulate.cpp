@@ -57,6 +57,29 @@ TEST(SimulateCli, AnUndecidedRunGoesOnToTwiceItsTMaxAtEachRetryAsOneLongerRunWou
   EXPECT_DOUBLE_EQ(once["steps_over_fluid_limit"].get<double>(), 1.0);
 }
 
+// --start static: the run begins at the static equilibrium the cell holds at --dp-pa (in the taper,
+// its centre past the taper's start at 12 µm), not flat in the chamber (centre at 6 µm), and says so.
+TEST(SimulateCli, AStaticStartBeginsAtTheStaticEquilibriumInTheFunnel) {
+  const std::string dir = ::testing::TempDir() + "static_start/";
+  const CliResult r = run_pcrit("simulate" + kCoarse + " --dp-pa 6 --t-max-s 0.0005 --undecided-retries 0 --ramp-over-tau 0"
+                                " --start static --out " + dir + " --json " + dir + "summary.json");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("start: the static equilibrium at 6 Pa"), std::string::npos) << r.output;
+  std::ifstream in(dir + "summary.json");
+  const auto j = nlohmann::json::parse(in);
+  EXPECT_EQ(j["start"]["shape"], "static");
+  EXPECT_DOUBLE_EQ(j["start"]["dp_pa"].get<double>(), 6.0);
+  std::ifstream traj(dir + "trajectory.csv");
+  std::string header, first;
+  std::getline(traj, header);
+  std::getline(traj, first);
+  const double x_c_um = std::stod(first.substr(first.find(',') + 1));
+  EXPECT_GT(x_c_um, 12.0) << first;
+  const CliResult bad = run_pcrit("simulate" + kCoarse + " --dp-pa 6 --t-max-s 0.0005 --start warm");
+  EXPECT_EQ(bad.exit_code, 2) << bad.output;
+  EXPECT_NE(bad.output.find("--start"), std::string::npos) << bad.output;
+}
+
 TEST(SimulateCli, AReynoldsBoundRunsAtTheDensityScaleThatHoldsItAtThatPressure) {
   // The estimated Re is ρ S u T/μ_out with u ∝ ΔP (Stokes), so the scale that holds it is ∝ 1/ΔP,
   // at most the scene's 20; without the bound the scene's scale is kept.

@@ -9,6 +9,7 @@
 #include "solver/coupling/cell_in_funnel.hpp"
 #include "solver/coupling/crossing_counter.hpp"
 #include "solver/geometry/seeding.hpp"
+#include "solver/quasistatic/quasi_static_push.hpp"
 
 namespace pcrit {
 namespace {
@@ -211,6 +212,28 @@ TEST(CellInFunnelSetup, TheCytoplasmIsHeldToTheVolumeTheMembraneEncloses) {
   EXPECT_EQ(sys->x_m, x);
   hold_cytoplasm_to_enclosed_volume(*sys, 1.0);
   EXPECT_NEAR(cytoplasm_volume() / (sys->cytoplasm_volume_ratio * enclosed), 1.0, 1e-12);
+}
+
+// A given start shape (the static push's cell at the taper's walls): the membrane starts there, the
+// fluid is seeded around it with none on the wrong side and as much cytoplasm as the relaxed start
+// holds (the same enclosed volume to 1 %); a shape of another mesh is refused.
+TEST(CellInFunnelSetup, AStartShapeInTheFunnelIsSeededAroundLikeTheRelaxedOne) {
+  Scene s;
+  s.d_over_r0 = 0.3;
+  const auto relaxed = build_cell_in_funnel(s, CouplingOptions{});
+  const QuasiStaticPush push(s, QuasiStaticOptions{});
+  CouplingOptions o;
+  o.start_x_m = push.start_m();
+  const auto sys = build_cell_in_funnel(s, o);
+  EXPECT_EQ(sys->x_m, o.start_x_m);
+  const sph::Particles& p = sys->fluid->particles();
+  EXPECT_EQ(count_crossings(sys->membrane.mesh(), sys->x_m, p, sys->funnel.length_m()), 0u);
+  EXPECT_NEAR(sys->membrane.volume_m3(sys->x_m) / relaxed->membrane.volume_m3(relaxed->x_m), 1.0, 0.01);
+  // 26 and 26 lattice points at d = 0.3 R0; another lattice cut may differ by a point or two.
+  EXPECT_NEAR(static_cast<double>(sys->cytoplasm) / static_cast<double>(relaxed->cytoplasm), 1.0, 0.1);
+  EXPECT_EQ(sys->x_m.size(), relaxed->x_m.size());
+  o.start_x_m.pop_back();
+  EXPECT_THROW(build_cell_in_funnel(s, o), InputError);
 }
 
 }  // namespace
