@@ -92,8 +92,8 @@ void add_run_options(CLI::App* sub, RunOptions& r) {
             "on: the SPH background pressure acts in the membrane particles' pairs too; off: they take "
             "pressures relative to it, so a vertex by a wall it does not see is not pulled onto it");
   two_words("--cytoplasm-density", r.coupling.cytoplasm_density_from_volume, "continuity", "enclosed-volume",
-            "continuity: the cytoplasm's density by the continuity equation alone; enclosed-volume: rescaled "
-            "after every step so its SPH volume keeps its start ratio to the membrane's enclosed volume");
+            "continuity: the cytoplasm's density by the continuity equation alone; enclosed-volume: relaxed over "
+            "τ = μ_out R0/G_s towards an SPH volume in its start ratio to the membrane's enclosed volume");
   sub->add_option("--pressure-mach", r.coupling.pressure_mach,
                   "sound speed c ≥ √(ΔP/ρ)/Ma_p: the density varies by ≈ Ma_p² under ΔP (the scene's mach-max when lower) [1]")
       ->check(CLI::Range(1e-3, 0.3))->capture_default_str()->group(g);

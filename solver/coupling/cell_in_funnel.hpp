@@ -45,8 +45,8 @@ struct CouplingOptions {
   // Off: by the walls it acted as an adhesion and moved the coupled ΔP_c from (8.2, 9.1) Pa to
   // (6.4, 7.3) Pa at d = 0.3 R0, the static threshold there being 9.15 Pa (docs/results.md).
   bool membrane_background_pressure = false;
-  // The cytoplasm's density: by continuity alone (false), or rescaled after every step so that its
-  // SPH volume Σ m/ρ keeps its start ratio to the volume the membrane encloses (true). By continuity
+  // The cytoplasm's density: by continuity alone (false), or relaxed after every step towards an SPH
+  // volume Σ m/ρ in its start ratio to the volume the membrane encloses (true). By continuity
   // the coarse cell's cytoplasm drifted 3.6 % denser while it entered the funnel, its enclosed
   // volume held to 0.4 %: a pressure of 7.8 ΔP that no compression of the cell carries
   // (docs/results.md, "The rounded tip at d = 0.3 R0"). The gap is relaxed over τ = μ_out R0/G_s, not
