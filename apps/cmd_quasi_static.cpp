@@ -6,6 +6,7 @@
 
 #include "apps/cli_common.hpp"
 #include "solver/common/errors.hpp"
+#include "solver/io/vtk_reader.hpp"
 #include "solver/io/vtk_writer.hpp"
 #include "solver/quasistatic/quasi_static_push.hpp"
 #include "solver/scene/scene_fields.hpp"
@@ -53,9 +54,16 @@ Command register_quasi_static(CLI::App& app) {
   add_critical_options(sub, *opts);
   add_quasi_static_options(sub, opts->quasi_static, true);
   sub->add_option("--vtk", *vtk_path, "write the highest blocked equilibrium to this .vtp file");
-  return {sub, [scene, json_path, vtk_path, opts]() {
+  auto start_vtp = std::make_shared<std::string>();
+  sub->add_option("--start-vtp", *start_vtp,
+                  "start the loading path from this shape (a .vtp of the scene's mesh, e.g. a coupled run's membrane "
+                  "frame) instead of the unloaded cell at the taper; with --dp-guess-pa P --dp-step-pa ≥ P the first "
+                  "equilibrium is sought at P straight from it")
+      ->check(CLI::ExistingFile);
+  return {sub, [scene, json_path, vtk_path, opts, start_vtp]() {
             validate_scene(*scene);
             finish_critical_options(*opts);
+            if (!start_vtp->empty()) opts->quasi_static.push.start_x_m = read_vtp_points_m(*start_vtp);
             if (opts->method != "quasi-static") throw InputError("--method: quasi-static is the only model here");
             const auto t0 = std::chrono::steady_clock::now();
             const QuasiStaticPush push(*scene, opts->quasi_static.push);

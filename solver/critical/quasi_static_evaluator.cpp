@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdint>
+#include <cstring>
 #include <iterator>
 #include <map>
 #include <memory>
@@ -55,7 +57,7 @@ class QuasiStaticEvaluator : public OutcomeEvaluator {
 }  // namespace
 
 nlohmann::json to_json(const QuasiStaticOptions& o) {
-  return {{"solver", to_string(o.solver)},
+  nlohmann::json j = {{"solver", to_string(o.solver)},
           {"wall", {{"range_over_d", o.wall.range_over_d},
                     {"max_range_m", o.wall.max_range_m},
                     {"stiffness_over_ks", o.wall.stiffness_over_ks},
@@ -71,6 +73,20 @@ nlohmann::json to_json(const QuasiStaticOptions& o) {
           {"dp_step_pa", o.dp_step_pa},
           {"seal_softness_over_d", o.seal_softness_over_d},
           {"wall_load_over_gs_per_r0", o.wall_load_over_gs_per_r0}};
+  // A given start shape, by a fingerprint of its coordinates (FNV-1a); absent for the default start, so
+  // stores made before it keep their keys.
+  if (!o.start_x_m.empty()) {
+    std::uint64_t h = 1469598103934665603ull;
+    for (const auto& q : o.start_x_m)
+      for (int c = 0; c < 3; ++c) {
+        const double v = q[c];
+        unsigned char bytes[sizeof v];
+        std::memcpy(bytes, &v, sizeof v);
+        for (unsigned char byte : bytes) h = (h ^ byte) * 1099511628211ull;
+      }
+    j["start_shape"] = {{"vertices", o.start_x_m.size()}, {"fnv1a", h}};
+  }
+  return j;
 }
 
 EvaluatorFactory quasi_static_evaluator_factory(const QuasiStaticEvaluatorOptions& options) {

@@ -47,8 +47,15 @@ QuasiStaticPush::QuasiStaticPush(const Scene& scene, const QuasiStaticOptions& o
       sealed_(funnel_, SealedPressureParams{o.wall.range_m(d_), o.seal_margin_over_d * d_, d_, o.step_width_over_d * d_,
                                             o.seal_softness_over_d * d_}) {
   // The unloaded equilibrium, lying flat, centred in the chamber (as the coupled run starts).
-  start_ = start_shape_m(model_, scene.cell_turn_deg, Vec3(funnel_.chamber_centre_x_m(), 0, 0));
   wall_.range_m = o_.wall.range_m(d_);
+  if (!o.start_x_m.empty()) {
+    if (o.start_x_m.size() != model_.vertex_count())
+      throw InputError("start shape: " + std::to_string(o.start_x_m.size()) + " vertices, the scene's mesh has " +
+                       std::to_string(model_.vertex_count()) + " (the same d and shape are needed)");
+    start_ = o.start_x_m;
+    return;
+  }
+  start_ = start_shape_m(model_, scene.cell_turn_deg, Vec3(funnel_.chamber_centre_x_m(), 0, 0));
   // Slide it downstream until the rim is within r_c of the taper's side walls (the fluid would
   // carry it there; without a seal there is no pressure difference to push it).
   auto clearance = [&](double shift) {

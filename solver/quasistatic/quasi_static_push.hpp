@@ -52,6 +52,10 @@ struct QuasiStaticOptions {
   int stall_window = 50000;             // blocked also when the centroid moves less than
   double stall_over_d = 0.01;           //   stall_over_d · d over stall_window FIRE steps
   double dp_step_pa = 0.5;              // loading increment (quasi_static_evaluator.hpp)
+  // The loading path's start: empty, the unloaded cell slid to the taper's walls; or these vertex
+  // positions of the scene's mesh (e.g. a coupled run's blocked cell, to ask whether the static
+  // energy holds it there).
+  Vec3List start_x_m;
 };
 
 enum class QuasiStaticOutcome { Blocked, Passed, Undecided };
