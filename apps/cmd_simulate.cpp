@@ -4,7 +4,7 @@
 #include "apps/cli_common.hpp"
 #include "solver/critical/bisection.hpp"
 #include "solver/critical/coupled_evaluator.hpp"
-#include "solver/quasistatic/quasi_static_push.hpp"
+#include "solver/critical/quasi_static_evaluator.hpp"
 #include "solver/run/run_output.hpp"
 #include "solver/scene/scene_fields.hpp"
 #include "solver/scene/scene_json.hpp"
@@ -19,19 +19,19 @@ constexpr double kCostlyStepFactor = 1.5;            // more steps than this × 
 // unloaded cell at the taper, or the highest one below it that holds; it becomes the coupled run's
 // start shape. Returns the ΔP of that equilibrium (0: none held, the cell starts at the taper).
 double start_at_static_equilibrium(const Scene& scene, RunOptions& run) {
-  QuasiStaticOptions o;
-  o.wall = run.coupling.wall;
-  o.dp_step_pa = 2.0;
-  const QuasiStaticPush push(scene, o);
-  Vec3List x = push.start_m();
+  QuasiStaticEvaluatorOptions o;
+  o.push.wall = run.coupling.wall;
+  o.push.dp_step_pa = 2.0;
+  Vec3List x;
   double held = 0;
-  for (double dp = std::min(o.dp_step_pa, scene.dp_pa);; dp = std::min(dp + o.dp_step_pa, scene.dp_pa)) {
-    const QuasiStaticState st = push.solve(dp, x);
-    if (st.outcome != QuasiStaticOutcome::Blocked) break;
+  o.on_state = [&](const QuasiStaticState& st) {
+    if (st.outcome != QuasiStaticOutcome::Blocked) return;
     x = st.x_m;
-    held = dp;
-    if (dp >= scene.dp_pa) break;
-  }
+    held = st.dp_pa;
+  };
+  const auto evaluator = quasi_static_evaluator_factory(o).make(scene);
+  evaluator->evaluate(scene.dp_pa, 1.0);
+  if (x.empty()) x = QuasiStaticPush(scene, o.push).start_m();
   double front = -1e300;
   for (const auto& q : x) front = std::max(front, q.x());
   std::cerr << "pcrit: start: the static equilibrium at " << held << " Pa (front " << front * 1e6 << " µm)\n";

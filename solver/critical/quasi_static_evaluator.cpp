@@ -2,11 +2,13 @@
 
 #include <algorithm>
 #include <chrono>
-#include <cstdint>
 #include <cstring>
 #include <iterator>
 #include <map>
 #include <memory>
+#include <string>
+
+#include "solver/scene/scene_json.hpp"
 
 namespace pcrit {
 
@@ -76,15 +78,10 @@ nlohmann::json to_json(const QuasiStaticOptions& o) {
   // A given start shape, by a fingerprint of its coordinates (FNV-1a); absent for the default start, so
   // stores made before it keep their keys.
   if (!o.start_x_m.empty()) {
-    std::uint64_t h = 1469598103934665603ull;
-    for (const auto& q : o.start_x_m)
-      for (int c = 0; c < 3; ++c) {
-        const double v = q[c];
-        unsigned char bytes[sizeof v];
-        std::memcpy(bytes, &v, sizeof v);
-        for (unsigned char byte : bytes) h = (h ^ byte) * 1099511628211ull;
-      }
-    j["start_shape"] = {{"vertices", o.start_x_m.size()}, {"fnv1a", h}};
+    std::string bytes(3 * sizeof(double) * o.start_x_m.size(), '\0');
+    for (std::size_t i = 0; i < o.start_x_m.size(); ++i)
+      for (int c = 0; c < 3; ++c) std::memcpy(&bytes[(3 * i + c) * sizeof(double)], &o.start_x_m[i][c], sizeof(double));
+    j["start_shape"] = {{"vertices", o.start_x_m.size()}, {"fnv1a", fnv1a_hex(bytes)}};
   }
   return j;
 }
