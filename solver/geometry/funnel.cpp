@@ -109,8 +109,9 @@ double Funnel::side_sdf_m(double x, double y, double* gx, double* gy) const {
                                                    {length_, cy},
                                                    {length_, half_w}}};
   double dist = std::numeric_limits<double>::max(), ux = 0, uy = 1;
-  for (int k = -1; k <= 1; ++k) {
-    const double off = k * length_;
+  // The nearest point of the unit shifted by `off`; the first of equals wins, as in one pass over
+  // the copies −L, 0, +L.
+  auto scan = [&](double off) {
     for (std::size_t i = 0; i + 1 < v.size(); ++i) {
       if (i == 3) continue;  // the arc, below
       double sx, sy;
@@ -122,12 +123,12 @@ double Funnel::side_sdf_m(double x, double y, double* gx, double* gy) const {
       }
     }
     if (rho > 0.0) {
-      const double rx = xw - (cx + off), ry = ay - cy, rn = std::hypot(rx, ry);
-      const double di = std::abs(rn - rho);
-      if (di < dist && rn > 0.0) {
-        // The closest point lies on the arc: r below the centre and counter-clockwise of the direction
-        // (−sin, −cos) of the wall angle, in which the centre sees v[3].
-        if (ry <= 0.0 && cos_angle_ * rx - sin_angle_ * ry >= 0.0) {
+      const double rx = xw - (cx + off), ry = ay - cy;
+      // The closest point lies on the arc: r below the centre and counter-clockwise of the direction
+      // (−sin, −cos) of the wall angle, in which the centre sees v[3].
+      if (ry <= 0.0 && cos_angle_ * rx - sin_angle_ * ry >= 0.0) {
+        const double rn = std::hypot(rx, ry), di = std::abs(rn - rho);
+        if (di < dist && rn > 0.0) {
           const double sign = rn > rho ? 1.0 : -1.0;
           dist = di;
           ux = sign * rx / rn;
@@ -135,8 +136,17 @@ double Funnel::side_sdf_m(double x, double y, double* gx, double* gy) const {
         }
       }
     }
+  };
+  // The copies at ±L lie beyond x = 0 and x = L, at least xw and L − xw away: only a point nearer an end
+  // than to its own unit's wall needs them (then all three, in order, for the same tie-break).
+  scan(0.0);
+  if (xw <= dist || length_ - xw <= dist) {
+    dist = std::numeric_limits<double>::max();
+    ux = 0;
+    uy = 1;
+    for (int k = -1; k <= 1; ++k) scan(k * length_);
   }
-  const bool inside = ay < half_width_m(xw);
+  const bool inside = ay < (xw < taper_start_x_ ? half_w : taper_profile(xw));  // half_width_m, xw wrapped
   // Inside, the sdf is −dist: its gradient points from p towards the wall; outside, away from it.
   const double sign = inside ? -1.0 : 1.0;
   if (dist == 0.0) {  // on the wall: the outward normal, into the solid, with uy > 0
