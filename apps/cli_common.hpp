@@ -68,7 +68,7 @@ struct CriticalCliOptions {
   bool with_run_options = true;  // the coupled run's options (and its wall rule) are on the command line
 };
 void add_critical_options(CLI::App* sub, CriticalCliOptions& c);
-void finish_critical_options(CriticalCliOptions& c);  // after parsing; throws InputError
+void finish_critical_options(CriticalCliOptions& c, const CLI::App& sub);  // after parsing; throws InputError
 EvaluatorFactory evaluator_factory(const CriticalCliOptions& c);
 // One bisection run as a progress line on stderr ("  ΔP = … Pa: blocked (…); bracket […]").
 void print_evaluation(const Evaluation& e, const CriticalResult& so_far);

@@ -5,6 +5,7 @@
 #include "apps/cli_common.hpp"
 #include "calibration/first_guess.hpp"
 #include "solver/common/errors.hpp"
+#include "solver/common/format.hpp"
 
 namespace pcrit::cli {
 
@@ -69,7 +70,12 @@ void add_quasi_static_options(CLI::App* sub, QuasiStaticEvaluatorOptions& e, boo
                   "lbfgs: the membrane–wall stiffness is --wall-stiffness-over-load · this load · d²/r_c, one fixed "
                   "load for every ΔP of the push [G_s/R0]")
       ->check(CLI::Range(1.0, 1e5))->capture_default_str()->group(g);
-  if (wall_rule) add_wall_range_options(sub, o.wall, g, 2.0);
+  if (wall_rule) {
+    add_wall_range_options(sub, o.wall, g, 2.0);
+  } else if (CLI::Option* film = sub->get_option_no_throw("--wall-range-max-um")) {
+    film->description(film->get_description() + "; --method quasi-static: " + short_number(o.wall.max_range_m * 1e6) +
+                      " µm unless given (docs/model.md, §8)");
+  }
   sub->add_option_function<std::string>(
          "--equilibrium-solver",
          [&o](const std::string& v) { o.solver = v == "lbfgs" ? EquilibriumSolver::Lbfgs : EquilibriumSolver::Fire; },
@@ -111,7 +117,7 @@ void print_evaluation(const Evaluation& e, const CriticalResult& s) {
                bound(s.lo_pa).c_str(), bound(s.hi_pa).c_str());
 }
 
-void finish_critical_options(CriticalCliOptions& c) {
+void finish_critical_options(CriticalCliOptions& c, const CLI::App& sub) {
   if (c.dp_guess_pa > 0) {
     c.critical.initial_from_scaling = false;
     c.critical.bisection.initial_dp_pa = c.dp_guess_pa;
@@ -125,8 +131,12 @@ void finish_critical_options(CriticalCliOptions& c) {
   }
   c.critical.use_cache = !c.no_cache;
   // One membrane–wall rule for both forward models: where the run options are on the command
-  // line (critical, sweep), the push takes theirs.
-  if (c.with_run_options) c.quasi_static.push.wall = c.coupled.run.coupling.wall;
+  // line (critical, sweep), the push takes theirs, with its own film unless one is given.
+  if (c.with_run_options) {
+    const double film_m = c.quasi_static.push.wall.max_range_m;
+    c.quasi_static.push.wall = c.coupled.run.coupling.wall;
+    if (sub.count("--wall-range-max-um") == 0) c.quasi_static.push.wall.max_range_m = film_m;
+  }
   if (c.critical.bisection.min_dp_pa >= c.critical.bisection.max_dp_pa)
     throw InputError("--dp-min-pa must be below --dp-max-pa: allowed range (0, --dp-max-pa)");
 }

@@ -11,7 +11,7 @@ void add_wall_range_options(CLI::App* sub, MembraneWallRule& w, const std::strin
          "--wall-range-max-um", [&w](double v) { w.max_range_m = v * 1e-6; },
          "largest membrane–wall repulsion range [µm], whatever d")
       ->default_str(short_number(w.max_range_m * 1e6))
-      ->check(CLI::Range(0.01, 2.0))->group(group);
+      ->check(CLI::Range(0.001, 2.0))->group(group);
 }
 
 void add_run_options(CLI::App* sub, RunOptions& r) {

@@ -32,7 +32,7 @@ Command register_critical(CLI::App& app) {
   add_json_option(sub, *json_path);
   return {sub, [=]() {
             validate_scene(*scene);
-            finish_critical_options(*opts);
+            finish_critical_options(*opts, *sub);
             if (*replicas == 0) *replicas = opts->method == "quasi-static" ? 5 : 1;
             if (*replicas > 1 && opts->method != "quasi-static")
               throw InputError("--replicas: above 1 only with --method quasi-static (allowed: 1 with --method sph)");

@@ -60,9 +60,9 @@ Command register_quasi_static(CLI::App& app) {
                   "frame) instead of the unloaded cell at the taper; with --dp-guess-pa P --dp-step-pa ≥ P the first "
                   "equilibrium is sought at P straight from it")
       ->check(CLI::ExistingFile);
-  return {sub, [scene, json_path, vtk_path, opts, start_vtp]() {
+  return {sub, [sub, scene, json_path, vtk_path, opts, start_vtp]() {
             validate_scene(*scene);
-            finish_critical_options(*opts);
+            finish_critical_options(*opts, *sub);
             if (!start_vtp->empty()) opts->quasi_static.push.start_x_m = read_vtp_points_m(*start_vtp);
             if (opts->method != "quasi-static") throw InputError("--method: quasi-static is the only model here");
             const auto t0 = std::chrono::steady_clock::now();

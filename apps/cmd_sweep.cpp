@@ -122,7 +122,7 @@ Command register_sweep(CLI::App& app) {
                   "`--model surrogate` (the grid must cover a full T × w × κ̂ grid, every point converged)");
   return {sub, [=]() {
             validate_scene(*scene);
-            finish_critical_options(*opts);
+            finish_critical_options(*opts, *sub);
             if (opts->critical.db_path.empty()) throw InputError("--db FILE is required for a sweep");
             const auto points = expand_grid(*scene, parse_grid(*grid));
             if (!table_path->empty()) check_table_grid(points, *scene);

@@ -36,9 +36,14 @@ namespace pcrit {
 enum class EquilibriumSolver { Lbfgs, Fire };
 const char* to_string(EquilibriumSolver s);
 
+inline constexpr double kStaticFilmM = 0.005e-6;  // r_c of the static threshold [m]
+
 struct QuasiStaticOptions {
   EquilibriumSolver solver = EquilibriumSolver::Lbfgs;
-  MembraneWallRule wall;                // same rule and defaults as the coupled run
+  // The contact of the static threshold: the coupled run's rule with a 5 nm film, 1.8 % above the
+  // exact-contact limit r_c → 0 (docs/model.md, §8). The coupled run keeps 0.1 µm: its fluid cannot
+  // resolve a film thinner than its spacing d.
+  MembraneWallRule wall{.max_range_m = kStaticFilmM};
   double seal_margin_over_d = 0.25;     // side gap counted as sealed: r_c + margin
   double step_width_over_d = 0.25;      // smoothing of the pressure step (upstream_volume.hpp)
   double residual_over_gs_d = 1e-3;     // equilibrium: largest vertex residual < this · G_s d
@@ -47,8 +52,8 @@ struct QuasiStaticOptions {
                                             //   less than this part of V lies upstream of the seal
   int max_evaluations = 300000;         // FIRE steps or L-BFGS evaluations per ΔP; more: "undecided"
   double seal_softness_over_d = 0.05;   // L-BFGS: of the smooth max/min that define the seal
-  double wall_load_over_gs_per_r0 = 200.0;  // L-BFGS: k_w from this fixed pressure [G_s/R0] in place
-                                            //   of ΔP, so that the loading path is one family of potentials
+  double wall_load_over_gs_per_r0 = 20.0;  // L-BFGS: k_w from this fixed pressure [G_s/R0] in place of
+                                           //   ΔP, so that the loading path is one family of potentials
   int stall_window = 50000;             // blocked also when the centroid moves less than
   double stall_over_d = 0.01;           //   stall_over_d · d over stall_window FIRE steps
   double dp_step_pa = 0.5;              // loading increment (quasi_static_evaluator.hpp)
