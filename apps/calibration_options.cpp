@@ -11,7 +11,7 @@ void add_model_options(CLI::App* sub, std::shared_ptr<calib::ModelChoice> choice
   sub->add_option("--table", choice->table_paths,
                   "surrogate table: CSV t_over_r0,w_over_r0,kappa_hat,f with provenance comments; several (repeat "
                   "--table) are one model that answers each (T, w) from the finest table holding it, never a blend "
-                  "(docs/model.md); default: the built-in data/surrogate/static_d015.csv, the static threshold at its "
+                  "(docs/model.md); default: the built-in data/surrogate/static_d02.csv, the static threshold at its "
                   "converged settings")
       ->check(CLI::ExistingFile);
   if (with_tension) add_young_laplace_options(sub, choice);

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The calibration worked example on the default table (data/surrogate/static_d015.csv, built into pcrit):
+# The calibration worked example on the default table (data/surrogate/static_d02.csv, built into pcrit):
 # SYNTHETIC data drawn from it at the moduli of Suresh et al. 2005 (healthy 5.3, ring 16, trophozoite 21,
 # schizont 53 µN/m; κ 2e-19 J) over the experimental range T 2.62–3.65 × w 1.7–3.07 µm, their fits beside
 # Young–Laplace, designs that separate healthy cells from each stage over the table's whole box, and
@@ -15,7 +15,7 @@ W_RANGE="1.5 3.4"
 mkdir -p "$OUT" docs/img
 set -x
 "$PCRIT" predict --check-table --json "$OUT/holdout.json" > "$OUT/holdout.log"
-TABLE=data/surrogate/static_d015.csv CELL_GROUPS="healthy:5.3e-6 ring:16e-6 trophozoite:21e-6 schizont:53e-6" \
+TABLE=data/surrogate/static_d02.csv CELL_GROUPS="healthy:5.3e-6 ring:16e-6 trophozoite:21e-6 schizont:53e-6" \
   SOURCE="synthetic static" T_RANGE="2.62 3.65" W_RANGE="1.7 3.07" bench/make_synthetic_measurements.sh "$PCRIT" "$DATA" \
   2> "$OUT/synthetic.log"
 "$PCRIT" fit --data "$DATA" --method both --json "$OUT/fit.json" --png docs/img/calibration_fit_static.png \

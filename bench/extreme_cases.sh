@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Stiff and extreme cases through both forward models (docs/results.md, "Extreme cases"):
 # - the static threshold: `pcrit quasi-static` (L-BFGS) ramped in DP_STEP_FRAC × 3.56 G_s/R0 steps to the
-#   fold, with the worst area and volume change over its equilibria;
+#   fold, with the worst area and volume change over its equilibria, at the coupled run's contact (0.1 µm
+#   film, 200 G_s/R0 load) so that the two models meet one wall;
 # - one coupled run at 1.25 × that threshold (or the case's own ΔP), to T_MAX and then on to 2, 4 …
 #   × T_MAX while undecided (RETRIES times), at the density scale that holds the estimated Re at
 #   RE_MAX: outcome, dt, membrane sub-steps, wall time, the worst area and volume error, the fluid
@@ -60,6 +61,7 @@ for c in "${cases[@]}"; do
   t0=$(date +%s.%N)
   set +e
   "$PCRIT" quasi-static --config data/scenes/wu2015.toml --equilibrium-solver lbfgs --d-over-r0 "$D" \
+    --wall-range-max-um 0.1 --wall-load-over-gs-per-r0 200 \
     --dp-step-pa "$step" --dp-max-pa 5000 "${a[@]}" --json "$qs" > "$OUT/$name.quasi_static.log" 2>&1
   qs_exit=$?
   set -e

@@ -3,7 +3,7 @@
 # nodes, with the table's options and five mesh turns (bench/static_table_sweep.sh), each point a one-point
 # sweep into its own store, so that `pcrit table` on the table's store never sees them.
 # Usage: PCRIT=<the table's binary> bench/static_table_offnode.sh → data/sweeps/static_table_offnode.sqlite;
-# then python3 bench/table_offnode_report.py data/sweeps/static_table_offnode.sqlite data/surrogate/static_d015.csv
+# then python3 bench/table_offnode_report.py data/sweeps/static_table_offnode.sqlite data/surrogate/static_d02.csv
 # POINTS= "T:w:κ …" picks the points (µm, µm, J at G_s = 5 µN/m).
 set -euo pipefail
 cd "$(dirname "$0")/.."

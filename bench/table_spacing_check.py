@@ -10,7 +10,7 @@ Usage: python3 bench/table_spacing_check.py [TABLE] [PCRIT]
 """
 import math, os, subprocess, sys, tempfile
 
-table = sys.argv[1] if len(sys.argv) > 1 else "data/surrogate/static_d015.csv"
+table = sys.argv[1] if len(sys.argv) > 1 else "data/surrogate/static_d02.csv"
 pcrit = sys.argv[2] if len(sys.argv) > 2 else "build/pcrit"
 R0_UM, GS = 3.9, 5e-6
 POINTS = [(3.0, 2.4, 2e-19), (2.75, 1.65, 1e-19), (2.75, 2.55, 4e-19), (3.05, 1.95, 0.3e-19), (3.35, 2.25, 2e-19),

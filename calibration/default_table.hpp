@@ -1,5 +1,5 @@
 #pragma once
-// The table `--model surrogate` answers from when no --table is given: data/surrogate/static_d015.csv
+// The table `--model surrogate` answers from when no --table is given: data/surrogate/static_d02.csv
 // (the static threshold at the converged settings, docs/model.md, "The default table"), compiled
 // into the binary so that it answers wherever the binary runs. CMake reads the file at configure
 // time and reconfigures when it changes.

@@ -1,6 +1,6 @@
 set terminal pngcairo size 900,650 enhanced font 'Sans,11'
 set output 'docs/img/calibration_design_static_schizont.png'
-set cbrange [8.96984:11.7914]
+set cbrange [8.33213:9.44988]
 set key bottom right opaque
 set view map
 set pm3d map
@@ -11,7 +11,7 @@ set cblabel 'separation S'
 set title 'Separation of G_s = 5.3 vs 53 µN/m (CV 0.1, step 0.3 Pa); grey: stiff μ+2σ > 30 Pa or censored'
 set xrange [2.6:4.2]
 set yrange [1.5:3.4]
-splot 'docs/img/calibration_design_static_schizont.png.dat' using 1:2:($4 > 0 ? $3 : 1/0) with pm3d notitle, '' using 1:2:($4 > 0 ? 1/0 : 8.96984) with points pt 5 ps 0.5 lc rgb 'grey' notitle, '-' using 1:2:3 with points pt 3 ps 3 lw 3 lc rgb 'black' title 'optimum'
-3.92253 3.4 11.7915
+splot 'docs/img/calibration_design_static_schizont.png.dat' using 1:2:($4 > 0 ? $3 : 1/0) with pm3d notitle, '' using 1:2:($4 > 0 ? 1/0 : 8.33213) with points pt 5 ps 0.5 lc rgb 'grey' notitle, '-' using 1:2:3 with points pt 3 ps 3 lw 3 lc rgb 'black' title 'optimum'
+3.43916 2.6885 9.38295
 e
 

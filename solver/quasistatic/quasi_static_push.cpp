@@ -110,8 +110,8 @@ WallRepulsionParams QuasiStaticPush::wall_at(double dp_pa) const {
   WallRepulsionParams wall = wall_;
   // The static threshold compares potentials along ΔP: their wall term must not change with ΔP. The
   // fixed load keeps a vertex's overlap below r_c/10 up to 20 G_s/R0 (26 Pa for the healthy cell);
-  // 20 and 50 G_s/R0 give ΔP_c at the paper's point within 0.3 % (docs/results.md), and the softer
-  // wall is the better-conditioned minimisation.
+  // 20 and 50 G_s/R0 give ΔP_c at the paper's point within one standard error of the mesh turns
+  // (docs/results.md), and the softer wall is the better-conditioned minimisation.
   const double load_pa = o_.solver == EquilibriumSolver::Lbfgs
                              ? o_.wall_load_over_gs_per_r0 * model_.params().gs_n_per_m / model_.params().shape.r0_m
                              : dp_pa;

@@ -144,19 +144,19 @@ TEST(CalibrationCli, SphPredictValidatesTheSceneFirst) {
 }
 
 TEST(CalibrationCli, WithoutTableTheBuiltInDefaultAnswersAndIsNamedWithItsProvenance) {
-  // The compiled-in table is the file data/surrogate/static_d015.csv: the same ΔP_c, to the digit.
+  // The compiled-in table is the file data/surrogate/static_d02.csv: the same ΔP_c, to the digit.
   const std::string point = " --t-um 3 --w-um 2.4 --gs-n-per-m 5e-6 --kappa-j 2e-19 --json ";
   const CliRun built_in = run("predict" + point + tmp("default.json"));
   ASSERT_EQ(built_in.rc, 0) << built_in.out;
-  const CliRun file = run("predict --table " + src("data/surrogate/static_d015.csv") + point + tmp("file.json"));
+  const CliRun file = run("predict --table " + src("data/surrogate/static_d02.csv") + point + tmp("file.json"));
   ASSERT_EQ(file.rc, 0) << file.out;
   const auto d = read_json(tmp("default.json")), f = read_json(tmp("file.json"));
   EXPECT_EQ(d["dp_c_pa"].get<double>(), f["dp_c_pa"].get<double>());
-  EXPECT_EQ(d["table"], "data/surrogate/static_d015.csv (built in)");
-  EXPECT_NE(built_in.out.find("table: data/surrogate/static_d015.csv (built in)"), std::string::npos) << built_in.out;
+  EXPECT_EQ(d["table"], "data/surrogate/static_d02.csv (built in)");
+  EXPECT_NE(built_in.out.find("table: data/surrogate/static_d02.csv (built in)"), std::string::npos) << built_in.out;
   for (const char* key : {"source", "resolution", "code_version"})
     EXPECT_EQ(d["table_provenance"][key], f["table_provenance"][key]) << key;
-  EXPECT_NE(d["table_provenance"]["resolution"].get<std::string>().find("d/R0 = 0.150"), std::string::npos);
+  EXPECT_NE(d["table_provenance"]["resolution"].get<std::string>().find("d/R0 = 0.200"), std::string::npos);
   // fit, design and isostiffness name it too.
   const std::string data = src("data/measured/synthetic_example.csv");
   for (const std::string& cmd :
@@ -164,8 +164,8 @@ TEST(CalibrationCli, WithoutTableTheBuiltInDefaultAnswersAndIsNamedWithItsProven
         std::string("isostiffness --t-um 3 --gs-list 5e-6 10e-6 --n-w 4")}) {
     const CliRun r = run(cmd + " --json " + tmp("named.json"));
     ASSERT_EQ(r.rc, 0) << cmd << "\n" << r.out;
-    EXPECT_EQ(read_json(tmp("named.json"))["table"], "data/surrogate/static_d015.csv (built in)") << cmd;
-    EXPECT_NE(r.out.find("table: data/surrogate/static_d015.csv (built in)"), std::string::npos) << r.out;
+    EXPECT_EQ(read_json(tmp("named.json"))["table"], "data/surrogate/static_d02.csv (built in)") << cmd;
+    EXPECT_NE(r.out.find("table: data/surrogate/static_d02.csv (built in)"), std::string::npos) << r.out;
   }
   // An optimum on a fabrication bound is named, and so is the model's edge when the bound is it.
   const CliRun edge = run("design --healthy-gs 5.3e-6 --stiff-gs 16e-6 --t-range 2.6 4.2 --w-range 1.5 3.4 --json " +
@@ -174,7 +174,7 @@ TEST(CalibrationCli, WithoutTableTheBuiltInDefaultAnswersAndIsNamedWithItsProven
   const auto bounds = read_json(tmp("edge.json"))["on_bounds"];
   ASSERT_EQ(bounds.size(), 1u) << bounds;
   EXPECT_EQ(bounds[0], "--t-range high bound, which is the model's edge");
-  const CliRun inside = run("design --healthy-gs 5.3e-6 --stiff-gs 16e-6 --t-range 2.6 4.0 --w-range 1.5 3.4 --json " +
+  const CliRun inside = run("design --healthy-gs 5.3e-6 --stiff-gs 16e-6 --t-range 2.6 3.4 --w-range 1.5 3.4 --json " +
                             tmp("inside.json"));
   ASSERT_EQ(inside.rc, 0) << inside.out;
   EXPECT_EQ(read_json(tmp("inside.json"))["on_bounds"][0], "--t-range high bound");
@@ -307,7 +307,7 @@ TEST(CalibrationCli, CheckTableReportsHoldoutErrors) {
   }
   const CliRun d = run("predict --check-table");  // the built-in default
   EXPECT_EQ(d.rc, 0) << d.out;
-  EXPECT_NE(d.out.find("table: data/surrogate/static_d015.csv (built in)"), std::string::npos) << d.out;
+  EXPECT_NE(d.out.find("table: data/surrogate/static_d02.csv (built in)"), std::string::npos) << d.out;
 }
 
 // Each shipped SPH table is exactly what its database says: `pcrit table` on a copy of its

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
@@ -32,6 +33,26 @@ TEST(QuasiStaticCli, ReplicasGiveTheMeanAndItsStandardError) {
   EXPECT_NEAR(j.at("dp_c_error_pa").get<double>(), sd / std::sqrt(3.0), 1e-6 * mean);
   EXPECT_GT(j.at("dp_c_error_pa").get<double>(), 0.0);
   EXPECT_EQ(j.at("replicas")[1].at("rotation_deg").get<double>(), 30.0);
+}
+
+// The static threshold has its own 5 nm film, the coupled run its 0.1 µm one; a film given on the command
+// line is the one both use.
+TEST(QuasiStaticCli, TheStaticFilmIsItsOwnUnlessOneIsGiven) {
+  const auto wall = [](const std::string& extra) {
+    const std::string json = ::testing::TempDir() + "film.json";
+    std::remove(json.c_str());
+    const CliResult r = run_pcrit("critical --config " + source_path("data/scenes/wu2015.toml") +
+                                  " --method quasi-static --d-over-r0 0.3 --dp-step-pa 2 --tol 0.05 --no-cache"
+                                  " --replicas 1" + extra + " --json " + json);
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    std::ifstream in(json);
+    return nlohmann::json::parse(in).at("run_options").at("push").at("wall");
+  };
+  const nlohmann::json own = wall(""), given = wall(" --wall-range-max-um 0.1 --wall-range-over-d 0.5");
+  EXPECT_DOUBLE_EQ(own.at("max_range_m").get<double>(), 0.005e-6);
+  EXPECT_DOUBLE_EQ(own.at("range_over_d").get<double>(), 1.0);
+  EXPECT_DOUBLE_EQ(given.at("max_range_m").get<double>(), 0.1e-6);
+  EXPECT_DOUBLE_EQ(given.at("range_over_d").get<double>(), 0.5);
 }
 
 }  // namespace

@@ -19,13 +19,15 @@ struct Threshold {
   std::string output;
 };
 
-// `pcrit quasi-static` ramped in 5 % of 3.56 G_s/R0 to the fold.
+// `pcrit quasi-static` ramped in 5 % of 3.56 G_s/R0 to the fold, at the coupled run's contact (0.1 µm film,
+// 200 G_s/R0 load), where the extreme-case table sets the two models side by side.
 Threshold static_threshold(const std::string& name, const std::string& options, double gs_n_per_m = 5e-6) {
   const std::string json = ::testing::TempDir() + "extreme_" + name + ".json";
   std::remove(json.c_str());
   const double step = 0.05 * 3.56 * gs_n_per_m / 3.9e-6;
   const CliResult r = run_pcrit("quasi-static --config " + source_path("data/scenes/wu2015.toml") +
-                                " --equilibrium-solver lbfgs --d-over-r0 0.3 --dp-max-pa 5000 --dp-step-pa " +
+                                " --equilibrium-solver lbfgs --d-over-r0 0.3 --wall-range-max-um 0.1 --wall-load-over-gs-per-r0 200"
+                                " --dp-max-pa 5000 --dp-step-pa " +
                                 std::to_string(step) + " " + options + " --json " + json);
   Threshold t{r.exit_code, NAN, 0, 0, r.output};
   std::ifstream in(json);

@@ -9,10 +9,12 @@
 using namespace pcrit;
 
 namespace {
-// The follower load relaxed by FIRE; the last test checks the default, the sealed-pressure potential.
+// The follower load relaxed by FIRE, at the coupled run's 0.1 µm film, of which it is the check; the last
+// test checks the default, the sealed-pressure potential at its own film.
 QuasiStaticOptions coarse_options() {
   QuasiStaticOptions o;
   o.solver = EquilibriumSolver::Fire;
+  o.wall.max_range_m = 0.1e-6;
   o.dp_step_pa = 2.0;
   return o;
 }
