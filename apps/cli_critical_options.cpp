@@ -1,5 +1,6 @@
 // Options of the ΔP_c bisection shared by critical and sweep.
 #include <cstdio>
+#include <map>
 #include <string>
 
 #include "apps/cli_common.hpp"
@@ -87,6 +88,16 @@ void add_quasi_static_options(CLI::App* sub, QuasiStaticEvaluatorOptions& e, boo
                   "largest |V/V0 − 1| of an equilibrium or a passage; beyond it the push stops with exit 3 "
                   "(volume_drift): a cell that passes by giving up volume is not the scene's cell [1]")
       ->check(CLI::Range(1e-3, 0.5))->capture_default_str()->group(g);
+  sub->add_option("--fire-load", o.fire_load,
+                  "fire: follower (the pressure on the shape's seal, the wall following ΔP), potential (−∇Π of the "
+                  "lbfgs potential at its fixed wall: another solver on the same energy) or potential-without-seal-push "
+                  "(that force less the fluid's push on the seal line; docs/results.md, \"The static threshold's contact\")")
+      ->transform(CLI::CheckedTransformer(std::map<std::string, FireLoad>{
+          {"follower", FireLoad::Follower},
+          {"potential", FireLoad::Potential},
+          {"potential-without-seal-push", FireLoad::PotentialWithoutSealPush}}))
+      ->default_str("follower")
+      ->group(g);
   sub->add_option("--fire-steps", o.max_evaluations, "FIRE steps (or L-BFGS evaluations) per ΔP before it is undecided")
       ->check(CLI::Range(1000, 10000000))->capture_default_str()->group(g);
   sub->add_flag("--cold-ramp{false}", e.warm_start,

@@ -3,7 +3,7 @@
 # 0.2 by default, tol 1e-3, 2 Pa loading steps) at every node of T × w × κ, each node with the cell's mesh in five
 # turns (0°, 18°, … 72°), two MPI ranks of one thread. Resumable: rerun the same command with the same binary.
 # Usage: bench/static_table_sweep.sh → data/sweeps/static_table.sqlite (runs), build/static_table/points.csv;
-# then `pcrit table --db data/sweeps/static_table.sqlite --censor volume_drift --out data/surrogate/static_d02.csv`.
+# then `pcrit table --db data/sweeps/static_table.sqlite --out data/surrogate/static_d02.csv`.
 # PCRIT= picks the binary, NP= the ranks, DB= the store, GRID= the grid (the table's by default), D= d/R0.
 set -euo pipefail
 cd "$(dirname "$0")/.."

@@ -14,7 +14,6 @@ for line in open(table):
         continue
     t, w, k, v = (float(x) for x in line.split(",")[:4])
     f[(t, w, k)] = v
-axes = [sorted({key[i] for key in f}) for i in range(3)]
 names, signs = ["T", "w", "kappa_hat"], [-1, -1, +1]  # the expected sign of the step along each axis
 for axis in range(3):
     steps, against = 0, []

@@ -17,6 +17,13 @@
 namespace pcrit {
 
 const char* to_string(EquilibriumSolver s) { return s == EquilibriumSolver::Fire ? "fire" : "lbfgs"; }
+const char* to_string(FireLoad l) {
+  switch (l) {
+    case FireLoad::Potential: return "potential";
+    case FireLoad::PotentialWithoutSealPush: return "potential-without-seal-push";
+    default: return "follower";
+  }
+}
 
 const char* to_string(QuasiStaticOutcome o) {
   switch (o) {
@@ -87,7 +94,7 @@ double QuasiStaticPush::contact_weight(const Vec3& p) const {
 }
 
 std::optional<double> QuasiStaticPush::seal_x_m(const Vec3List& x) const {
-  if (o_.solver == EquilibriumSolver::Lbfgs) {
+  if (o_.solver == EquilibriumSolver::Lbfgs || o_.fire_load != FireLoad::Follower) {
     double s = 0.0;
     if (!sealed_.seal_m(x, s)) return std::nullopt;
     return s;
@@ -112,9 +119,9 @@ WallRepulsionParams QuasiStaticPush::wall_at(double dp_pa) const {
   // fixed load keeps a vertex's overlap below r_c/10 up to 20 G_s/R0 (26 Pa for the healthy cell);
   // 20 and 50 G_s/R0 give ΔP_c at the paper's point within one standard error of the mesh turns
   // (docs/results.md), and the softer wall is the better-conditioned minimisation.
-  const double load_pa = o_.solver == EquilibriumSolver::Lbfgs
-                             ? o_.wall_load_over_gs_per_r0 * model_.params().gs_n_per_m / model_.params().shape.r0_m
-                             : dp_pa;
+  const bool fixed = o_.solver == EquilibriumSolver::Lbfgs || o_.fire_load != FireLoad::Follower;
+  const double load_pa =
+      fixed ? o_.wall_load_over_gs_per_r0 * model_.params().gs_n_per_m / model_.params().shape.r0_m : dp_pa;
   wall.stiffness_n_per_m = o_.wall.stiffness_n_per_m(model_.params().ks_n_per_m(), load_pa, d_, wall.range_m);
   return wall;
 }
@@ -192,15 +199,22 @@ QuasiStaticState QuasiStaticPush::relax_fire(double dp_pa, const Vec3List& x0, d
   Vec3List f(n), grad, v(n, Vec3::Zero());
   std::optional<double> seal;
   double loaded_volume = 0.0;  // V_up(x_s): the volume the pressure step acts on
-  // Forces with the seal read from the current shape: the pressure load −ΔP ∇V_up(x_s).
+  // Forces with the seal read from the current shape: the pressure load −ΔP ∇V_up(x_s), or the
+  // potential's (FireLoad).
   auto forces = [&](const Vec3List& x) {
     model_.forces(x, f);
     repulsion(x, f);
-    seal = seal_x_m(x);
-    loaded_volume = 0.0;
-    if (seal) {
-      loaded_volume = upstream_volume_m3(mesh, x, *seal, width, &grad);
-      for (size_t k = 0; k < n; ++k) f[k] -= dp_pa * grad[k];
+    if (o_.fire_load != FireLoad::Follower) {
+      double line = 0.0;
+      sealed_(mesh, dp_pa, x, f, &line, &loaded_volume, o_.fire_load == FireLoad::Potential);
+      seal = line > sealed_.unsealed_line_m() ? std::optional<double>(line) : std::nullopt;
+    } else {
+      seal = seal_x_m(x);
+      loaded_volume = 0.0;
+      if (seal) {
+        loaded_volume = upstream_volume_m3(mesh, x, *seal, width, &grad);
+        for (size_t k = 0; k < n; ++k) f[k] -= dp_pa * grad[k];
+      }
     }
     double r = 0.0;
     for (const auto& fk : f) r = std::max(r, fk.norm());

@@ -36,13 +36,18 @@ namespace pcrit {
 enum class EquilibriumSolver { Lbfgs, Fire };
 const char* to_string(EquilibriumSolver s);
 
+// What FIRE relaxes. Follower: the load above. Potential: −∇Π of the L-BFGS potential, its wall at the
+// same fixed load (an independent solver on the same energy). PotentialWithoutSealPush: that force less
+// the push ΔP (A_cell − A_ch) ∇s on the seal line (no longer a gradient; a diagnostic of that term).
+enum class FireLoad { Follower, Potential, PotentialWithoutSealPush };
+const char* to_string(FireLoad l);
+
 inline constexpr double kStaticFilmM = 0.005e-6;  // r_c of the static threshold [m]
 
 struct QuasiStaticOptions {
   EquilibriumSolver solver = EquilibriumSolver::Lbfgs;
   // The contact of the static threshold: the coupled run's rule with a 5 nm film, 1.8 % above the
-  // exact-contact limit r_c → 0 (docs/model.md, §8). The coupled run keeps 0.1 µm: its fluid cannot
-  // resolve a film thinner than its spacing d.
+  // exact-contact limit r_c → 0 (docs/model.md, §8). The coupled run keeps its 0.1 µm (§6).
   MembraneWallRule wall{.max_range_m = kStaticFilmM};
   double seal_margin_over_d = 0.25;     // side gap counted as sealed: r_c + margin
   double step_width_over_d = 0.25;      // smoothing of the pressure step (upstream_volume.hpp)
@@ -57,6 +62,7 @@ struct QuasiStaticOptions {
   int stall_window = 50000;             // blocked also when the centroid moves less than
   double stall_over_d = 0.01;           //   stall_over_d · d over stall_window FIRE steps
   double dp_step_pa = 0.5;              // loading increment (quasi_static_evaluator.hpp)
+  FireLoad fire_load = FireLoad::Follower;
   // The loading path's start: empty, the unloaded cell slid to the taper's walls; or these vertex
   // positions of the scene's mesh (e.g. a coupled run's blocked cell, to ask whether the static
   // energy holds it there).

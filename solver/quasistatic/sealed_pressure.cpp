@@ -121,13 +121,14 @@ bool SealedPressure::seal_m(const Vec3List& x, double& s, Vec3List* grad) const 
 }
 
 double SealedPressure::operator()(const MembraneMesh& mesh, double dp_pa, const Vec3List& x, Vec3List& f,
-                                  double* seal_out, double* loaded_volume) const {
+                                  double* seal_out, double* loaded_volume, bool seal_push) const {
   double s = 0.0;
   seal_m(x, s, &grad_s_);
   double dv_ds = 0.0, a_ch = 0.0;
   const double v_up = upstream_volume_m3(mesh, x, s, p_.step_width_m, &grad_v_, &dv_ds);
   const double v_ch = channel_volume_m3(s, &a_ch);
-  const double leak = dv_ds - a_ch;  // A_cell(s) − A_ch(s) ≤ 0: the cross-section the cell leaves open
+  // A_cell(s) − A_ch(s) ≤ 0: the cross-section the cell leaves open, whose fluid pushes on the seal line
+  const double leak = seal_push ? dv_ds - a_ch : 0.0;
   for (std::size_t k = 0; k < x.size(); ++k) f[k] -= dp_pa * (grad_v_[k] + leak * grad_s_[k]);
   if (seal_out) *seal_out = s;
   if (loaded_volume) *loaded_volume = v_up;

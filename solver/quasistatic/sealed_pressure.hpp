@@ -42,9 +42,10 @@ class SealedPressure {
   double channel_volume_m3(double s, double* area_m2 = nullptr) const;
   // Where the seal line is put when a side has no contact: far upstream, where Π_p = 0.
   double unsealed_line_m() const { return x0_; }
-  // Π_p [J] at ΔP; adds −∇Π_p to f. Without a seal Π_p = 0 (nothing holds the pressure step).
+  // Π_p [J] at ΔP; adds −∇Π_p to f (less the seal line's push where `seal_push` is false: then f is not
+  // a gradient). Without a seal Π_p = 0 (nothing holds the pressure step).
   double operator()(const MembraneMesh& mesh, double dp_pa, const Vec3List& x, Vec3List& f,
-                    double* seal_out = nullptr, double* loaded_volume_m3 = nullptr) const;
+                    double* seal_out = nullptr, double* loaded_volume_m3 = nullptr, bool seal_push = true) const;
 
  private:
   Funnel funnel_;

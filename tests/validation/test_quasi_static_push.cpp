@@ -107,6 +107,7 @@ TEST(QuasiStaticPush, TheStaticThresholdDoublesWithGsAndKappa) {
     QuasiStaticEvaluatorOptions q;
     q.push = coarse_options();
     q.push.solver = EquilibriumSolver::Lbfgs;
+    q.push.wall = QuasiStaticOptions{}.wall;  // the potential's own 5 nm film
     q.push.dp_step_pa *= scale;
     return critical_pressure(s, c, quasi_static_evaluator_factory(q));
   };
@@ -114,4 +115,32 @@ TEST(QuasiStaticPush, TheStaticThresholdDoublesWithGsAndKappa) {
   ASSERT_EQ(base.status, "converged");
   ASSERT_EQ(doubled.status, "converged");
   EXPECT_NEAR(doubled.dp_c_pa / base.dp_c_pa, 2.0, 2.0 * tol) << base.dp_c_pa << " → " << doubled.dp_c_pa;
+}
+
+// FIRE relaxing the potential's force (another solver on the same energy) finds the L-BFGS fold to within
+// its bracket's width (5 %; FIRE also calls a stalled cell blocked); the follower load, whose seal is read
+// from the funnel's half-width and which lacks the fluid's push on the seal line, holds the cell well past
+// it (docs/results.md, "The static threshold's contact").
+TEST(QuasiStaticPush, FireOnThePotentialFindsTheLbfgsFold) {
+  Scene scene;
+  scene.d_over_r0 = 0.3;
+  auto threshold = [&](EquilibriumSolver solver, FireLoad load, double tol) {
+    CriticalOptions c;
+    c.bisection.max_dp_pa = 100.0;
+    c.bisection.rel_tol = tol;
+    QuasiStaticEvaluatorOptions q;
+    q.push = coarse_options();  // the coupled run's 0.1 µm film, where FIRE is quick
+    q.push.wall_load_over_gs_per_r0 = 200.0;
+    q.push.solver = solver;
+    q.push.fire_load = load;
+    return critical_pressure(scene, c, quasi_static_evaluator_factory(q));
+  };
+  const CriticalResult lbfgs = threshold(EquilibriumSolver::Lbfgs, FireLoad::Follower, 1e-3);
+  const CriticalResult fire = threshold(EquilibriumSolver::Fire, FireLoad::Potential, 0.05);
+  const CriticalResult follower = threshold(EquilibriumSolver::Fire, FireLoad::Follower, 0.05);
+  ASSERT_EQ(lbfgs.status, "converged");
+  ASSERT_EQ(fire.status, "converged");
+  ASSERT_EQ(follower.status, "converged");
+  EXPECT_NEAR(fire.dp_c_pa, lbfgs.dp_c_pa, 0.05 * lbfgs.dp_c_pa) << "[" << fire.lo_pa << ", " << fire.hi_pa << "]";
+  EXPECT_GT(follower.lo_pa, 1.2 * lbfgs.dp_c_pa);
 }
