@@ -21,6 +21,7 @@ constexpr double kCostlyStepFactor = 1.5;            // more steps than this × 
 double start_at_static_equilibrium(const Scene& scene, RunOptions& run) {
   QuasiStaticEvaluatorOptions o;
   o.push.wall = run.coupling.wall;
+  o.push.wall_load_over_gs_per_r0 = kCoupledFilmWallLoadOverGsPerR0;
   o.push.dp_step_pa = 2.0;
   Vec3List x;
   double held = 0;

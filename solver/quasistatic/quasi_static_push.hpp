@@ -43,6 +43,9 @@ enum class FireLoad { Follower, Potential, PotentialWithoutSealPush };
 const char* to_string(FireLoad l);
 
 inline constexpr double kStaticFilmM = 0.005e-6;  // r_c of the static threshold [m]
+// The fixed wall load [G_s/R0] of a static push at the coupled run's 0.1 µm film, where its plateau was
+// measured (50–3200 G_s/R0 within 0.6 %; docs/results.md, "What moves the static threshold").
+inline constexpr double kCoupledFilmWallLoadOverGsPerR0 = 200.0;
 
 struct QuasiStaticOptions {
   EquilibriumSolver solver = EquilibriumSolver::Lbfgs;

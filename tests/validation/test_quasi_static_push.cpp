@@ -130,7 +130,7 @@ TEST(QuasiStaticPush, FireOnThePotentialFindsTheLbfgsFold) {
     c.bisection.rel_tol = tol;
     QuasiStaticEvaluatorOptions q;
     q.push = coarse_options();  // the coupled run's 0.1 µm film, where FIRE is quick
-    q.push.wall_load_over_gs_per_r0 = 200.0;
+    q.push.wall_load_over_gs_per_r0 = kCoupledFilmWallLoadOverGsPerR0;
     q.push.solver = solver;
     q.push.fire_load = load;
     return critical_pressure(scene, c, quasi_static_evaluator_factory(q));
