@@ -93,8 +93,12 @@ double QuasiStaticPush::contact_weight(const Vec3& p) const {
   return u * u * (3.0 - 2.0 * u);
 }
 
+bool QuasiStaticPush::on_potential() const {
+  return o_.solver == EquilibriumSolver::Lbfgs || o_.fire_load != FireLoad::Follower;
+}
+
 std::optional<double> QuasiStaticPush::seal_x_m(const Vec3List& x) const {
-  if (o_.solver == EquilibriumSolver::Lbfgs || o_.fire_load != FireLoad::Follower) {
+  if (on_potential()) {
     double s = 0.0;
     if (!sealed_.seal_m(x, s)) return std::nullopt;
     return s;
@@ -119,9 +123,8 @@ WallRepulsionParams QuasiStaticPush::wall_at(double dp_pa) const {
   // fixed load keeps a vertex's overlap below r_c/10 up to 20 G_s/R0 (26 Pa for the healthy cell);
   // 20 and 50 G_s/R0 give ΔP_c at the paper's point within one standard error of the mesh turns
   // (docs/results.md), and the softer wall is the better-conditioned minimisation.
-  const bool fixed = o_.solver == EquilibriumSolver::Lbfgs || o_.fire_load != FireLoad::Follower;
   const double load_pa =
-      fixed ? o_.wall_load_over_gs_per_r0 * model_.params().gs_n_per_m / model_.params().shape.r0_m : dp_pa;
+      on_potential() ? o_.wall_load_over_gs_per_r0 * model_.params().gs_n_per_m / model_.params().shape.r0_m : dp_pa;
   wall.stiffness_n_per_m = o_.wall.stiffness_n_per_m(model_.params().ks_n_per_m(), load_pa, d_, wall.range_m);
   return wall;
 }

@@ -113,6 +113,8 @@ class QuasiStaticPush {
   QuasiStaticState relax_fire(double dp_pa, const Vec3List& x0_m, double budget_factor) const;
   QuasiStaticState minimise_sealed_potential(double dp_pa, const Vec3List& x0_m, double budget_factor) const;
   void describe(QuasiStaticState& s, const WallRepulsion& repulsion) const;  // the summary fields
+  // The potential Π's seal and fixed wall (L-BFGS, or FIRE on −∇Π), not the follower load's.
+  bool on_potential() const;
   WallRepulsionParams wall_at(double dp_pa) const;  // the repulsion with its stiffness at ΔP (FIRE) or fixed (L-BFGS)
 
   Funnel funnel_;
