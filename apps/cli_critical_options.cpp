@@ -71,6 +71,10 @@ void add_quasi_static_options(CLI::App* sub, QuasiStaticEvaluatorOptions& e, boo
                   "lbfgs: the membrane–wall stiffness is --wall-stiffness-over-load · this load · d²/r_c, one fixed "
                   "load for every ΔP of the push [G_s/R0]")
       ->check(CLI::Range(1.0, 1e5))->capture_default_str()->group(g);
+  sub->add_option("--wall-points-per-edge", o.wall_points_per_edge,
+                  "the side walls repel this many points along each membrane edge besides its vertices, so that "
+                  "the tip's corner cannot sit in the notch between two rows of vertices")
+      ->check(CLI::Range(0, 8))->capture_default_str()->group(g);
   if (wall_rule) {
     add_wall_range_options(sub, o.wall, g, 2.0);
   } else if (CLI::Option* film = sub->get_option_no_throw("--wall-range-max-um")) {

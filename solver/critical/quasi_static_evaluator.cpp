@@ -76,6 +76,7 @@ nlohmann::json to_json(const QuasiStaticOptions& o) {
           {"seal_softness_over_d", o.seal_softness_over_d},
           {"wall_load_over_gs_per_r0", o.wall_load_over_gs_per_r0}};
   if (o.fire_load != FireLoad::Follower) j["fire_load"] = to_string(o.fire_load);  // absent: older keys hold
+  if (o.wall_points_per_edge > 0) j["wall_points_per_edge"] = o.wall_points_per_edge;
   // A given start shape, by a fingerprint of its coordinates (FNV-1a); absent for the default start, so
   // stores made before it keep their keys.
   if (!o.start_x_m.empty()) {

@@ -12,6 +12,7 @@
 #include "solver/common/interrupt.hpp"
 #include "solver/membrane/equilibrium.hpp"
 #include "solver/membrane/stretch.hpp"
+#include "solver/quasistatic/edge_wall_contact.hpp"
 #include "solver/quasistatic/upstream_volume.hpp"
 
 namespace pcrit {
@@ -148,6 +149,7 @@ QuasiStaticState QuasiStaticPush::solve(double dp_pa, const Vec3List& x0, double
 QuasiStaticState QuasiStaticPush::minimise_sealed_potential(double dp_pa, const Vec3List& x0, double budget_factor) const {
   const MembraneMesh& mesh = model_.mesh();
   const WallRepulsion repulsion(funnel_, wall_at(dp_pa));
+  const EdgeWallContact edges(funnel_, mesh, repulsion.params(), o_.wall_points_per_edge);
   const double tip = funnel_.tip_x_m();
   const double gs = model_.params().gs_n_per_m;
   const double unplugged = o_.unplugged_volume_fraction * model_.rest_volume_m3();
@@ -159,7 +161,7 @@ QuasiStaticState QuasiStaticPush::minimise_sealed_potential(double dp_pa, const 
   // Π(x) = E_m + E_wall + Π_p: f = −∇Π exactly.
   const PotentialAndForces potential = [&](const Vec3List& x, Vec3List& f) {
     double e = model_.forces(x, f);
-    e += repulsion(x, f);
+    e += repulsion(x, f) + edges(x, f);
     return e + sealed_(mesh, dp_pa, x, f, &seal, &loaded);
   };
   EquilibriumSettings es;
@@ -183,7 +185,7 @@ QuasiStaticState QuasiStaticPush::minimise_sealed_potential(double dp_pa, const 
               : eq.converged && sealed ? QuasiStaticOutcome::Blocked
                                        : QuasiStaticOutcome::Undecided;
   s.seal_x_m = sealed ? s_final : std::numeric_limits<double>::quiet_NaN();
-  describe(s, repulsion);
+  describe(s, repulsion, edges);
   return s;
 }
 
@@ -191,6 +193,7 @@ QuasiStaticState QuasiStaticPush::relax_fire(double dp_pa, const Vec3List& x0, d
   const MembraneMesh& mesh = model_.mesh();
   const size_t n = x0.size();
   const WallRepulsion repulsion(funnel_, wall_at(dp_pa));
+  const EdgeWallContact edges(funnel_, mesh, repulsion.params(), o_.wall_points_per_edge);
   const double width = o_.step_width_over_d * d_;
   const double tip = funnel_.tip_x_m();
   const double tol = o_.residual_over_gs_d * model_.params().gs_n_per_m * d_;
@@ -207,6 +210,7 @@ QuasiStaticState QuasiStaticPush::relax_fire(double dp_pa, const Vec3List& x0, d
   auto forces = [&](const Vec3List& x) {
     model_.forces(x, f);
     repulsion(x, f);
+    edges(x, f);
     if (o_.fire_load != FireLoad::Follower) {
       double line = 0.0;
       sealed_(mesh, dp_pa, x, f, &line, &loaded_volume, o_.fire_load == FireLoad::Potential);
@@ -298,11 +302,12 @@ QuasiStaticState QuasiStaticPush::relax_fire(double dp_pa, const Vec3List& x0, d
     if (!std::isfinite(r)) throw NumericalError("quasi-static-finite", s.evaluations, "a force is not finite");
   }
   s.seal_x_m = seal.value_or(std::numeric_limits<double>::quiet_NaN());
-  describe(s, repulsion);
+  describe(s, repulsion, edges);
   return s;
 }
 
-void QuasiStaticPush::describe(QuasiStaticState& s, const WallRepulsion& repulsion) const {
+void QuasiStaticPush::describe(QuasiStaticState& s, const WallRepulsion& repulsion,
+                               const EdgeWallContact& edges) const {
   const MembraneMesh& mesh = model_.mesh();
   const double tip = funnel_.tip_x_m();
   s.front_x_m = max_x(s.x_m);
@@ -310,7 +315,7 @@ void QuasiStaticPush::describe(QuasiStaticState& s, const WallRepulsion& repulsi
   s.upstream_volume_fraction = upstream_volume_m3(mesh, s.x_m, tip, 1e-3 * d_) / model_.volume_m3(s.x_m);
   s.energies = model_.energies(s.x_m);
   Vec3List scratch(s.x_m.size(), Vec3::Zero());
-  s.wall_energy_j = repulsion(s.x_m, scratch);
+  s.wall_energy_j = repulsion(s.x_m, scratch) + edges(s.x_m, scratch);
   for (const auto& e : mesh.edges) {
     const double l0 = (mesh.rest_vertices_m[e[1]] - mesh.rest_vertices_m[e[0]]).norm();
     s.max_strain = std::max(s.max_strain, std::abs((s.x_m[e[1]] - s.x_m[e[0]]).norm() / l0 - 1.0));

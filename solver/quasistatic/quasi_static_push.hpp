@@ -20,6 +20,7 @@
 #include "solver/coupling/wall_repulsion.hpp"
 #include "solver/geometry/funnel.hpp"
 #include "solver/membrane/membrane_model.hpp"
+#include "solver/quasistatic/edge_wall_contact.hpp"
 #include "solver/quasistatic/sealed_pressure.hpp"
 #include "solver/scene/scene.hpp"
 
@@ -52,6 +53,8 @@ struct QuasiStaticOptions {
   // The contact of the static threshold: the coupled run's rule with a 5 nm film, 1.8 % above the
   // exact-contact limit r_c → 0 (docs/model.md, §8). The coupled run keeps its 0.1 µm (§6).
   MembraneWallRule wall{.max_range_m = kStaticFilmM};
+  int wall_points_per_edge = 0;         // side-wall contact also at this many points of each edge
+                                        //   (edge_wall_contact.hpp)
   double seal_margin_over_d = 0.25;     // side gap counted as sealed: r_c + margin
   double step_width_over_d = 0.25;      // smoothing of the pressure step (upstream_volume.hpp)
   double residual_over_gs_d = 1e-3;     // equilibrium: largest vertex residual < this · G_s d
@@ -112,7 +115,7 @@ class QuasiStaticPush {
  private:
   QuasiStaticState relax_fire(double dp_pa, const Vec3List& x0_m, double budget_factor) const;
   QuasiStaticState minimise_sealed_potential(double dp_pa, const Vec3List& x0_m, double budget_factor) const;
-  void describe(QuasiStaticState& s, const WallRepulsion& repulsion) const;  // the summary fields
+  void describe(QuasiStaticState& s, const WallRepulsion& repulsion, const EdgeWallContact& edges) const;
   // The potential Π's seal and fixed wall (L-BFGS, or FIRE on −∇Π), not the follower load's.
   bool on_potential() const;
   WallRepulsionParams wall_at(double dp_pa) const;  // the repulsion with its stiffness at ΔP (FIRE) or fixed (L-BFGS)

@@ -157,3 +157,63 @@ TEST(SealedPressure, ChannelVolumeIsTheIntegralOfItsArea) {
   sealed.channel_volume_m3(funnel.tip_x_m() + 1e-6, &a_tip);  // past the tip: the tip's section
   EXPECT_NEAR(a_tip, 2 * (0.5 * funnel.tip_width_m() - 0.1e-6) * (funnel.thickness_m() - 0.2e-6), 1e-18);
 }
+
+// The side walls' repulsion along the edges (edge_wall_contact.hpp): its force is −∇E by central
+// differences for a cell wrapped round the tip's corner, and it is what holds a chord off the corner
+// when both of the chord's vertices stay outside the film.
+TEST(EdgeWallContact, ForceIsMinusTheGradientOfItsEnergyAtTheTip) {
+  Scene scene;
+  scene.d_over_r0 = 0.3;
+  QuasiStaticOptions o;
+  o.wall.max_range_m = 0.1e-6;
+  o.wall_load_over_gs_per_r0 = kCoupledFilmWallLoadOverGsPerR0;
+  const QuasiStaticPush push(scene, o);
+  const Funnel& funnel = push.funnel();
+  const double d = scene.spacing_m();
+  Vec3List x = push.start_m();
+  for (double dp = 2.0; dp <= 8.0; dp += 2.0) {
+    const QuasiStaticState s = push.solve(dp, x);
+    ASSERT_EQ(s.outcome, QuasiStaticOutcome::Blocked) << dp;
+    x = s.x_m;
+  }
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (auto& p : x) p += 0.02 * d * Vec3(u(rng), u(rng), u(rng));
+  const WallRepulsionParams wall{push.wall_range_m(), 1e-4};
+  const EdgeWallContact edges(funnel, push.membrane().mesh(), wall, 3);
+  Vec3List f(x.size(), Vec3::Zero());
+  const double e0 = edges(x, f);
+  ASSERT_GT(e0, 0.0);
+  Vec3List scratch(x.size());
+  auto energy = [&](const Vec3List& y) {
+    std::fill(scratch.begin(), scratch.end(), Vec3::Zero());
+    return edges(y, scratch);
+  };
+  Vec3List grad(f.size());
+  for (size_t k = 0; k < f.size(); ++k) grad[k] = -f[k];
+  const GradientError err = central_difference_error(energy, x, grad, 1e-6 * d);
+  EXPECT_GT(err.scale, 0.0);
+  EXPECT_LT(err.worst, 1e-5 * err.scale);
+}
+
+TEST(EdgeWallContact, HoldsAChordOffTheTipsCorner) {
+  Scene scene;
+  scene.geometry.tip_radius_m = 1e-6;
+  const Funnel funnel(scene.geometry);
+  // Two vertices on either side of the rounded corner, each 0.2 µm outside the 0.1 µm film, whose chord
+  // passes 35 nm inside the film: the vertices feel nothing, the chord's points do. The arc runs from
+  // 15.4° upstream of its lowest point to the expansion face, 90° downstream.
+  const double rho = scene.geometry.tip_radius_m, tip = funnel.tip_x_m();
+  const Vec3 centre(tip - rho, 0.5 * funnel.tip_width_m() + rho, 0.0);
+  const double r = rho + 0.3e-6, deg = M_PI / 180;
+  const double a0 = -90 * deg - 10 * deg, a1 = -90 * deg + 60 * deg;
+  MembraneMesh mesh;
+  Vec3List x = {centre + r * Vec3(std::cos(a0), std::sin(a0), 0), centre + r * Vec3(std::cos(a1), std::sin(a1), 0)};
+  mesh.edges = {{0, 1}};
+  const WallRepulsionParams wall{0.1e-6, 1e-4};
+  Vec3List f(2, Vec3::Zero());
+  EXPECT_EQ(WallRepulsion(funnel, wall)(x, f), 0.0);
+  EXPECT_EQ(EdgeWallContact(funnel, mesh, wall, 0)(x, f), 0.0);
+  EXPECT_GT(EdgeWallContact(funnel, mesh, wall, 3)(x, f), 0.0);
+  EXPECT_LT(f[0].y() + f[1].y(), 0.0);  // pushed away from the corner, back into the pore
+}
