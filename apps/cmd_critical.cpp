@@ -29,10 +29,23 @@ Command register_critical(CLI::App& app) {
                   "their mean and its standard error dp_c_error_pa, the mesh's share of the error at this d "
                   "(docs/model.md, \"The static threshold\"); default 5 with --method quasi-static, 1 with sph")
       ->check(CLI::Range(1, 32))->group("Quasi-static push");
+  sub->add_option("--points-at-once", opts->critical.bisection.points_at_once,
+                  "2: once the bracket stands, decide its two thirds at once, each in its own process on one thread "
+                  "(two cores: the bracket falls to a third a round); needs independent runs (no --warm-start; "
+                  "--cold-ramp with --method quasi-static)")
+      ->check(CLI::Range(1, 2))->capture_default_str()->group("Bisection");
   add_json_option(sub, *json_path);
   return {sub, [=]() {
             validate_scene(*scene);
             finish_critical_options(*opts, *sub);
+            if (opts->critical.bisection.points_at_once > 1) {
+              if (opts->method == "quasi-static" && opts->quasi_static.warm_start)
+                throw InputError("--points-at-once 2 with --method quasi-static needs --cold-ramp: from the equilibrium "
+                                 "below, an outcome depends on the evaluations before it (allowed: 1 without --cold-ramp)");
+              if (opts->method != "quasi-static" && opts->coupled.warm_start)
+                throw InputError("--points-at-once 2 and --warm-start: a run in its own process cannot start from "
+                                 "another's blocked state (allowed: 1 with --warm-start)");
+            }
             if (*replicas == 0) *replicas = opts->method == "quasi-static" ? 5 : 1;
             if (*replicas > 1 && opts->method != "quasi-static")
               throw InputError("--replicas: above 1 only with --method quasi-static (allowed: 1 with --method sph)");

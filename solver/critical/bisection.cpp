@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "solver/common/errors.hpp"
+#include "solver/critical/forked_evaluations.hpp"
 
 namespace pcrit {
 
@@ -33,7 +35,32 @@ class Search {
     return Outcome::Undecided;
   }
 
+  // The decided outcome at each pressure (or Undecided), each in a forked child; the bracket takes
+  // a result only where it lies inside the bracket so far, in increasing ΔP, as one after the other
+  // would have: above a pass nothing counts.
+  std::vector<Outcome> run_at_once(std::vector<double> dps) {
+    std::sort(dps.begin(), dps.end());
+    if (static_cast<int>(res_.evaluations.size() + dps.size()) > opt_.max_evaluations) {
+      budget_exhausted_ = true;
+      return std::vector<Outcome>(dps.size(), Outcome::Undecided);
+    }
+    const std::vector<std::vector<Evaluation>> runs = evaluate_in_children(eval_, dps, opt_);
+    std::vector<Outcome> outcomes;
+    for (const auto& evs : runs) {
+      for (const Evaluation& ev : evs) {
+        res_.evaluations.push_back(ev);
+        const bool inside = ev.dp_pa > res_.lo_pa && (res_.hi_pa == 0 || ev.dp_pa < res_.hi_pa);
+        if (inside && ev.outcome == Outcome::Blocked) res_.lo_pa = ev.dp_pa;
+        if (inside && ev.outcome == Outcome::Passed) res_.hi_pa = ev.dp_pa;
+        if (cb_) cb_(ev, res_);
+      }
+      outcomes.push_back(evs.empty() ? Outcome::Undecided : evs.back().outcome);
+    }
+    return outcomes;
+  }
+
   CriticalResult solve() {
+    if (opt_.points_at_once > 1) return solve_at_once();
     double dp = std::clamp(opt_.initial_dp_pa, opt_.min_dp_pa, opt_.max_dp_pa);
     Outcome o = run(dp);
     // Expansion until bracketed.
@@ -54,6 +81,31 @@ class Search {
     }
     if (budget_exhausted_) return finish("max_evaluations");
     if (o == Outcome::Undecided) return finish("undecided");
+    return finish("converged");
+  }
+
+  // Expansion one pressure at a time, then two thirds of the bracket at once.
+  CriticalResult solve_at_once() {
+    double dp = std::clamp(opt_.initial_dp_pa, opt_.min_dp_pa, opt_.max_dp_pa);
+    Outcome o = run_at_once({dp}).front();
+    while (o != Outcome::Undecided && !(res_.lo_pa > 0 && res_.hi_pa > 0)) {
+      if (o == Outcome::Passed) {
+        if (dp <= opt_.min_dp_pa) return finish("passes_at_min");
+        dp = std::max(opt_.min_dp_pa, dp / opt_.expand_factor);
+      } else {
+        if (dp >= opt_.max_dp_pa) return finish("blocks_at_max");
+        dp = std::min(opt_.max_dp_pa, dp * opt_.expand_factor);
+      }
+      o = run_at_once({dp}).front();
+    }
+    bool undecided = o == Outcome::Undecided;
+    while (!undecided && !budget_exhausted_ && !within_tolerance()) {
+      const double third = (res_.hi_pa - res_.lo_pa) / 3.0;
+      for (Outcome k : run_at_once({res_.lo_pa + third, res_.lo_pa + 2.0 * third}))
+        undecided = undecided || k == Outcome::Undecided;
+    }
+    if (budget_exhausted_) return finish("max_evaluations");
+    if (undecided) return finish("undecided");
     return finish("converged");
   }
 
@@ -83,6 +135,8 @@ CriticalResult bisect_critical_pressure(OutcomeEvaluator& evaluator, const Bisec
   if (!(options.expand_factor > 1)) throw InputError("bisection expand factor must be > 1");
   if (!(options.min_dp_pa > 0 && options.min_dp_pa < options.max_dp_pa))
     throw InputError("bisection pressure range must satisfy 0 < min < max");
+  if (options.points_at_once < 1 || options.points_at_once > 2)
+    throw InputError("--points-at-once = " + std::to_string(options.points_at_once) + " is outside the allowed range [1, 2]");
   return Search(evaluator, options, on_evaluation).solve();
 }
 

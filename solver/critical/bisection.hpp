@@ -3,7 +3,8 @@
 //
 // 1. Evaluate the first guess; expand by `expand_factor` (down after a pass, up after a
 //    block) until one pressure blocks and one passes, within [min_dp_pa, max_dp_pa].
-// 2. Halve the bracket until (hi − lo) ≤ rel_tol · (hi + lo)/2. ΔP_c = (lo + hi)/2.
+// 2. Halve the bracket until (hi − lo) ≤ rel_tol · (hi + lo)/2 (or, with points_at_once = 2, cut it at
+//    its two thirds at once). ΔP_c = (lo + hi)/2.
 // Undecided policy: an undecided run (neither passed nor blocked by t_max) is repeated
 // with t_max multiplied by `t_max_growth`, up to `undecided_retries` times. If it is still
 // undecided the search stops there: the bracket [lo, hi] is still guaranteed (lo blocked,
@@ -29,6 +30,10 @@ struct BisectionOptions {
   int undecided_retries = 3;
   double t_max_growth = 2.0;
   int max_evaluations = 60;
+  // 2: once bracketed, the bracket's two thirds are decided at once, each in its own process on one
+  // thread (forked_evaluations.hpp), so a round cuts it to a third; every evaluation then runs in a
+  // child. For independent evaluations only: no warm starts, no loading path.
+  int points_at_once = 1;
 };
 
 struct CriticalResult {

@@ -17,6 +17,7 @@ namespace {
 std::string critical_key(const std::string& eval_key, const BisectionOptions& b, std::string* inputs) {
   nlohmann::json j = b;
   j.erase("max_evaluations");
+  if (b.points_at_once > 1) j["points_at_once"] = b.points_at_once;  // absent: the keys of serial points hold
   j["evaluation_key"] = eval_key;
   if (inputs) *inputs = j.dump();
   return fnv1a_hex(j.dump());

@@ -1,9 +1,11 @@
 // pcrit critical --replicas: ΔP_c over turns of the cell's mesh, its mean and standard error.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <vector>
 #include <nlohmann/json.hpp>
 
 #include "tests/cli/cli_runner.hpp"
@@ -53,6 +55,27 @@ TEST(QuasiStaticCli, TheStaticFilmIsItsOwnUnlessOneIsGiven) {
   EXPECT_DOUBLE_EQ(own.at("range_over_d").get<double>(), 1.0);
   EXPECT_DOUBLE_EQ(given.at("max_range_m").get<double>(), 0.1e-6);
   EXPECT_DOUBLE_EQ(given.at("range_over_d").get<double>(), 0.5);
+}
+
+// Two pressures at once, each in its own process: with cold ramps (independent evaluations) the bracket
+// overlaps the serial bisection's; from the loading path it is refused, naming the option.
+TEST(QuasiStaticCli, TwoPointsAtOnceBracketWhatOneAtATimeBrackets) {
+  const auto bracket = [](const std::string& extra) {
+    const std::string json = ::testing::TempDir() + "at_once.json";
+    std::remove(json.c_str());
+    const CliResult r = run_pcrit("critical --config " + source_path("data/scenes/wu2015.toml") +
+                                  " --method quasi-static --d-over-r0 0.3 --dp-step-pa 2 --tol 0.01 --no-cache"
+                                  " --replicas 1 --cold-ramp" + extra + " --json " + json);
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    std::ifstream in(json);
+    return nlohmann::json::parse(in).at("bracket_pa").get<std::vector<double>>();
+  };
+  const std::vector<double> serial = bracket(""), at_once = bracket(" --points-at-once 2");
+  EXPECT_LT(std::max(serial[0], at_once[0]), std::min(serial[1], at_once[1]));
+  const CliResult refused = run_pcrit("critical --config " + source_path("data/scenes/wu2015.toml") +
+                                      " --method quasi-static --d-over-r0 0.3 --no-cache --points-at-once 2");
+  EXPECT_EQ(refused.exit_code, 2) << refused.output;
+  EXPECT_NE(refused.output.find("--points-at-once"), std::string::npos) << refused.output;
 }
 
 }  // namespace
