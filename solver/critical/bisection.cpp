@@ -60,10 +60,11 @@ class Search {
   }
 
   CriticalResult solve() {
-    if (opt_.points_at_once > 1) return solve_at_once();
+    const bool at_once = opt_.points_at_once > 1;
+    const auto decide = [&](double p) { return at_once ? run_at_once({p}).front() : run(p); };
     double dp = std::clamp(opt_.initial_dp_pa, opt_.min_dp_pa, opt_.max_dp_pa);
-    Outcome o = run(dp);
-    // Expansion until bracketed.
+    Outcome o = decide(dp);
+    // Expansion until bracketed, one pressure at a time.
     while (o != Outcome::Undecided && !(res_.lo_pa > 0 && res_.hi_pa > 0)) {
       if (o == Outcome::Passed) {
         if (dp <= opt_.min_dp_pa) return finish("passes_at_min");
@@ -72,40 +73,20 @@ class Search {
         if (dp >= opt_.max_dp_pa) return finish("blocks_at_max");
         dp = std::min(opt_.max_dp_pa, dp * opt_.expand_factor);
       }
-      o = run(dp);
+      o = decide(dp);
     }
-    // Halving.
-    while (o != Outcome::Undecided && !within_tolerance()) {
-      dp = 0.5 * (res_.lo_pa + res_.hi_pa);
-      o = run(dp);
+    // Halving, or cutting at the two thirds at once.
+    while (o != Outcome::Undecided && !budget_exhausted_ && !within_tolerance()) {
+      if (!at_once) {
+        o = run(0.5 * (res_.lo_pa + res_.hi_pa));
+        continue;
+      }
+      const double third = (res_.hi_pa - res_.lo_pa) / 3.0;
+      for (Outcome k : run_at_once({res_.lo_pa + third, res_.lo_pa + 2.0 * third}))
+        if (k == Outcome::Undecided) o = k;
     }
     if (budget_exhausted_) return finish("max_evaluations");
     if (o == Outcome::Undecided) return finish("undecided");
-    return finish("converged");
-  }
-
-  // Expansion one pressure at a time, then two thirds of the bracket at once.
-  CriticalResult solve_at_once() {
-    double dp = std::clamp(opt_.initial_dp_pa, opt_.min_dp_pa, opt_.max_dp_pa);
-    Outcome o = run_at_once({dp}).front();
-    while (o != Outcome::Undecided && !(res_.lo_pa > 0 && res_.hi_pa > 0)) {
-      if (o == Outcome::Passed) {
-        if (dp <= opt_.min_dp_pa) return finish("passes_at_min");
-        dp = std::max(opt_.min_dp_pa, dp / opt_.expand_factor);
-      } else {
-        if (dp >= opt_.max_dp_pa) return finish("blocks_at_max");
-        dp = std::min(opt_.max_dp_pa, dp * opt_.expand_factor);
-      }
-      o = run_at_once({dp}).front();
-    }
-    bool undecided = o == Outcome::Undecided;
-    while (!undecided && !budget_exhausted_ && !within_tolerance()) {
-      const double third = (res_.hi_pa - res_.lo_pa) / 3.0;
-      for (Outcome k : run_at_once({res_.lo_pa + third, res_.lo_pa + 2.0 * third}))
-        undecided = undecided || k == Outcome::Undecided;
-    }
-    if (budget_exhausted_) return finish("max_evaluations");
-    if (undecided) return finish("undecided");
     return finish("converged");
   }
 

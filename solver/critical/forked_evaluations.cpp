@@ -12,25 +12,13 @@
 
 #include "solver/common/errors.hpp"
 #include "solver/common/interrupt.hpp"
+#include "solver/common/pipe_lines.hpp"
 #include "solver/critical/critical_pressure.hpp"
 #include "solver/critical/point_job.hpp"
 
 namespace pcrit {
 
 namespace {
-void send_line(int fd, std::string text) {
-  text += '\n';
-  const char* p = text.data();
-  std::size_t left = text.size();
-  while (left > 0) {
-    const ssize_t n = ::write(fd, p, left);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) _exit(4);  // the parent is gone
-    p += n;
-    left -= static_cast<std::size_t>(n);
-  }
-}
-
 // The child: the serial bisection's run() at one pressure, each evaluation a line, then "end".
 [[noreturn]] void run_child(int fd, OutcomeEvaluator& evaluator, double dp_pa, const BisectionOptions& o, int threads) {
   omp_set_num_threads(threads);
@@ -41,21 +29,21 @@ void send_line(int fd, std::string text) {
       Evaluation ev = evaluator.evaluate(dp_pa, factor);
       ev.dp_pa = dp_pa;
       ev.t_max_factor = factor;
-      send_line(fd, nlohmann::json{{"evaluation", to_json(ev)}}.dump());
+      write_line_or_exit(fd, nlohmann::json{{"evaluation", to_json(ev)}}.dump());
       if (ev.outcome != Outcome::Undecided) break;
       factor *= o.t_max_growth;
     }
-    send_line(fd, R"({"end":true})");
+    write_line_or_exit(fd, R"({"end":true})");
   } catch (const Interrupted&) {
     code = 130;
   } catch (const NumericalError& e) {
-    send_line(fd, nlohmann::json{{"numerical_error", {{"guard", e.guard()}, {"step", e.step()}, {"what", e.what()}}}}.dump());
+    write_line_or_exit(fd, nlohmann::json{{"numerical_error", {{"guard", e.guard()}, {"step", e.step()}, {"what", e.what()}}}}.dump());
     code = 3;
   } catch (const InputError& e) {
-    send_line(fd, nlohmann::json{{"input_error", e.what()}}.dump());
+    write_line_or_exit(fd, nlohmann::json{{"input_error", e.what()}}.dump());
     code = 2;
   } catch (const std::exception& e) {
-    send_line(fd, nlohmann::json{{"error", e.what()}}.dump());
+    write_line_or_exit(fd, nlohmann::json{{"error", e.what()}}.dump());
     code = 1;
   }
   ::close(fd);
@@ -124,9 +112,9 @@ std::vector<std::vector<Evaluation>> evaluate_in_children(OutcomeEvaluator& eval
     }
     if (WIFEXITED(status) && WEXITSTATUS(status) == 130) interrupted = true;
     if (!ended && failures.empty() && !interrupted) {
-      const std::string why = WIFSIGNALED(status) ? std::string("killed by signal ") + strsignal(WTERMSIG(status))
-                                                  : "exited with status " + std::to_string(WEXITSTATUS(status));
-      failures.push_back({{"died", "the evaluation at " + std::to_string(dps_pa[k]) + " Pa " + why}});
+      const std::string why = child_exit_reason(status);
+      failures.push_back({{"died", "the evaluation at " + std::to_string(dps_pa[k]) + " Pa " +
+                                       (why.empty() ? "ended without a result" : why)}});
     }
   }
   if (interrupted) throw Interrupted();

@@ -11,30 +11,11 @@
 
 #include "solver/common/errors.hpp"
 #include "solver/common/interrupt.hpp"
+#include "solver/common/pipe_lines.hpp"
 
 namespace pcrit {
 
 namespace {
-void write_all(int fd, std::string text) {
-  text += '\n';
-  const char* p = text.data();
-  std::size_t left = text.size();
-  while (left > 0) {
-    const ssize_t n = ::write(fd, p, left);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) _exit(4);  // the parent is gone: nobody will read the result
-    p += n;
-    left -= static_cast<std::size_t>(n);
-  }
-}
-
-std::string exit_reason(int status) {
-  if (WIFSIGNALED(status))
-    return "killed by signal " + std::to_string(WTERMSIG(status)) + " (" + strsignal(WTERMSIG(status)) + ")";
-  if (WIFEXITED(status) && WEXITSTATUS(status) != 0) return "exited with status " + std::to_string(WEXITSTATUS(status));
-  return "";
-}
-
 // The child: compute, send, and leave without running the parent's exit handlers (an MPI
 // library's among them).
 [[noreturn]] void run_child(int fd, const std::vector<GridPoint>& points, const EvaluatorFactory& factory,
@@ -43,13 +24,13 @@ std::string exit_reason(int status) {
   int code = 0;
   try {
     const PointEnd end = compute_point(points, factory, job, [&](const Evaluation& ev, const CriticalResult& s) {
-      write_all(fd, evaluation_message(ev, s));
+      write_line_or_exit(fd, evaluation_message(ev, s));
     });
-    write_all(fd, end_message(end));
+    write_line_or_exit(fd, end_message(end));
   } catch (const Interrupted&) {
     code = 130;
   } catch (const std::exception& e) {
-    write_all(fd, error_message(e.what()));
+    write_line_or_exit(fd, error_message(e.what()));
     code = 1;
   }
   ::close(fd);
@@ -124,7 +105,7 @@ void ForkExecutor::reap(int slot, const std::function<void(int, const std::strin
   while (::waitpid(c.pid, &status, 0) < 0 && errno == EINTR) {
   }
   c.pid = -1;
-  if (on_exit) on_exit(slot, exit_reason(status));
+  if (on_exit) on_exit(slot, child_exit_reason(status));
 }
 
 void ForkExecutor::wait(const PointEvents& events, double timeout_s) {

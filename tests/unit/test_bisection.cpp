@@ -86,21 +86,25 @@ TEST(Bisection, PassesAtMinIsReportedNotConverged) {
   EXPECT_FALSE(r.converged);
 }
 
+// One pressure at a time, and two at once (each retried in its own child process).
 TEST(Bisection, UndecidedIsRetriedWithLongerTmax) {
-  Threshold t(4.56, 0.3, 2.0);  // within 0.3 Pa of ΔP_c a run needs twice the t_max
-  BisectionOptions o;
-  o.initial_dp_pa = 4.5;
-  const CriticalResult r = bisect_critical_pressure(t, o);
-  ASSERT_TRUE(r.converged) << r.status;
-  EXPECT_NEAR(r.dp_c_pa, 4.56, 0.02 * 4.56);
-  bool retried = false;
-  for (std::size_t i = 0; i + 1 < r.evaluations.size(); ++i)
-    if (r.evaluations[i].outcome == Outcome::Undecided) {
-      retried = true;
-      EXPECT_DOUBLE_EQ(r.evaluations[i + 1].dp_pa, r.evaluations[i].dp_pa);
-      EXPECT_DOUBLE_EQ(r.evaluations[i + 1].t_max_factor, 2.0 * r.evaluations[i].t_max_factor);
-    }
-  EXPECT_TRUE(retried);
+  for (int at_once : {1, 2}) {
+    Threshold t(4.56, 0.3, 2.0);  // within 0.3 Pa of ΔP_c a run needs twice the t_max
+    BisectionOptions o;
+    o.initial_dp_pa = 4.5;
+    o.points_at_once = at_once;
+    const CriticalResult r = bisect_critical_pressure(t, o);
+    ASSERT_TRUE(r.converged) << r.status;
+    EXPECT_NEAR(r.dp_c_pa, 4.56, 0.02 * 4.56);
+    bool retried = false;
+    for (std::size_t i = 0; i + 1 < r.evaluations.size(); ++i)
+      if (r.evaluations[i].outcome == Outcome::Undecided) {
+        retried = true;
+        EXPECT_DOUBLE_EQ(r.evaluations[i + 1].dp_pa, r.evaluations[i].dp_pa);
+        EXPECT_DOUBLE_EQ(r.evaluations[i + 1].t_max_factor, 2.0 * r.evaluations[i].t_max_factor);
+      }
+    EXPECT_TRUE(retried) << at_once;
+  }
 }
 
 TEST(Bisection, StillUndecidedStopsWithAValidBracket) {

@@ -10,22 +10,19 @@
 namespace pcrit {
 namespace {
 
-// Passes above `threshold`, except in [band_lo, band_hi], where it blocks; within `slow` of the
-// threshold a run needs t_max_factor ≥ 2; above `fails_above` it throws the guard "mach".
+// Passes above `threshold`, except in [band_lo, band_hi], where it blocks; above `fails_above` it
+// throws the guard "mach". (Undecided runs at once: test_bisection.cpp.)
 class StandIn : public OutcomeEvaluator {
  public:
-  double threshold = 4.56, band_lo = 0, band_hi = 0, slow = 0, fails_above = 1e9;
+  double threshold = 4.56, band_lo = 0, band_hi = 0, fails_above = 1e9;
   int calls = 0;
-  Evaluation evaluate(double dp, double factor) override {
+  Evaluation evaluate(double dp, double) override {
     ++calls;
     if (dp > fails_above) throw NumericalError("mach", 42, "a particle at 0.6 c");
     Evaluation e;
     e.dp_pa = dp;
     e.wall_s = 1.0;
-    if (std::abs(dp - threshold) < slow && factor < 2.0)
-      e.outcome = Outcome::Undecided;
-    else
-      e.outcome = dp > threshold && !(dp >= band_lo && dp <= band_hi) ? Outcome::Passed : Outcome::Blocked;
+    e.outcome = dp > threshold && !(dp >= band_lo && dp <= band_hi) ? Outcome::Passed : Outcome::Blocked;
     return e;
   }
 };
@@ -72,25 +69,6 @@ TEST_P(AtOnceThreshold, BracketsTheThresholdInFewerRoundsThanHalving) {
 INSTANTIATE_TEST_SUITE_P(Cases, AtOnceThreshold,
                          ::testing::Values(std::make_tuple(4.56, 5.0, 0.02), std::make_tuple(0.37, 20.0, 0.02),
                                            std::make_tuple(123.0, 5.0, 0.01), std::make_tuple(4.56, 4.0, 0.001)));
-
-TEST(BisectionAtOnce, UndecidedRunsAreRetriedInTheirChild) {
-  StandIn model;
-  model.slow = 0.3;
-  BisectionOptions o;
-  o.initial_dp_pa = 4.5;
-  o.points_at_once = 2;
-  const CriticalResult r = bisect_critical_pressure(model, o);
-  ASSERT_TRUE(r.converged) << r.status;
-  EXPECT_NEAR(r.dp_c_pa, 4.56, 0.02 * 4.56);
-  bool retried = false;
-  for (std::size_t i = 0; i + 1 < r.evaluations.size(); ++i)
-    if (r.evaluations[i].outcome == Outcome::Undecided) {
-      retried = true;
-      EXPECT_DOUBLE_EQ(r.evaluations[i + 1].dp_pa, r.evaluations[i].dp_pa);
-      EXPECT_DOUBLE_EQ(r.evaluations[i + 1].t_max_factor, 2.0 * r.evaluations[i].t_max_factor);
-    }
-  EXPECT_TRUE(retried);
-}
 
 // 3 blocks, 6 passes; of the thirds, 4 passes and 5 blocks (the band): a pass at 4 ends the bracket
 // there, as it would have one run after the other, and the block above it is recorded, not used.
