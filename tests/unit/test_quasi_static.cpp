@@ -42,6 +42,21 @@ GradientError central_difference_error(const std::function<double(const Vec3List
   return r;
 }
 
+// The push's equilibrium after 2 Pa loading steps up to dp_max (each one blocked), every vertex then
+// moved at random by up to 0.02 d: a loaded shape off equilibrium, for the gradient checks.
+Vec3List loaded_and_shaken(const QuasiStaticPush& push, double d, double dp_max, unsigned seed) {
+  Vec3List x = push.start_m();
+  for (double dp = 2.0; dp <= dp_max; dp += 2.0) {
+    const QuasiStaticState s = push.solve(dp, x);
+    EXPECT_EQ(s.outcome, QuasiStaticOutcome::Blocked) << dp;
+    x = s.x_m;
+  }
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (auto& p : x) p += 0.02 * d * Vec3(u(rng), u(rng), u(rng));
+  return x;
+}
+
 }  // namespace
 
 TEST(UpstreamVolume, MatchesTheSphericalCapAndTheWholeVolume) {
@@ -106,15 +121,7 @@ TEST(SealedPressure, ForceIsMinusTheGradientOfItsPotential) {
   const double d = scene.spacing_m(), rc = push.wall_range_m();
   const SealedPressure sealed(funnel, SealedPressureParams{rc, 0.25 * d, d, 0.25 * d, 0.05 * d});
   // A loaded equilibrium near the threshold: its front is past the narrowest section, its seal there.
-  Vec3List x = push.start_m();
-  for (double dp = 2.0; dp <= 6.0; dp += 2.0) {
-    const QuasiStaticState s = push.solve(dp, x);
-    ASSERT_EQ(s.outcome, QuasiStaticOutcome::Blocked) << dp;
-    x = s.x_m;
-  }
-  std::mt19937 rng(7);
-  std::uniform_real_distribution<double> u(-1, 1);
-  for (auto& p : x) p += 0.02 * d * Vec3(u(rng), u(rng), u(rng));
+  const Vec3List x = loaded_and_shaken(push, d, 6.0, 7);
   double front = -1e9;
   for (const auto& p : x) front = std::max(front, p.x());
   EXPECT_GT(front, funnel.narrowest_x_m());
@@ -170,15 +177,7 @@ TEST(EdgeWallContact, ForceIsMinusTheGradientOfItsEnergyAtTheTip) {
   const QuasiStaticPush push(scene, o);
   const Funnel& funnel = push.funnel();
   const double d = scene.spacing_m();
-  Vec3List x = push.start_m();
-  for (double dp = 2.0; dp <= 8.0; dp += 2.0) {
-    const QuasiStaticState s = push.solve(dp, x);
-    ASSERT_EQ(s.outcome, QuasiStaticOutcome::Blocked) << dp;
-    x = s.x_m;
-  }
-  std::mt19937 rng(11);
-  std::uniform_real_distribution<double> u(-1, 1);
-  for (auto& p : x) p += 0.02 * d * Vec3(u(rng), u(rng), u(rng));
+  const Vec3List x = loaded_and_shaken(push, d, 8.0, 11);
   const WallRepulsionParams wall{push.wall_range_m(), 1e-4};
   const EdgeWallContact edges(funnel, push.membrane().mesh(), wall, 3);
   Vec3List f(x.size(), Vec3::Zero());
