@@ -14,49 +14,39 @@ class Search {
  public:
   Search(OutcomeEvaluator& e, const BisectionOptions& o, const EvaluationCallback& cb) : eval_(e), opt_(o), cb_(cb) {}
 
-  // The decided outcome at dp, or Undecided after the retries.
+  // The decided outcome at dp, or Undecided after the retries or with the budget spent.
   Outcome run(double dp) {
-    double factor = 1.0;
-    for (int attempt = 0; attempt <= opt_.undecided_retries; ++attempt) {
-      if (static_cast<int>(res_.evaluations.size()) >= opt_.max_evaluations) {
-        budget_exhausted_ = true;
-        return Outcome::Undecided;
-      }
-      Evaluation ev = eval_.evaluate(dp, factor);
-      ev.dp_pa = dp;
-      ev.t_max_factor = factor;
-      res_.evaluations.push_back(ev);
-      if (ev.outcome == Outcome::Blocked) res_.lo_pa = std::max(res_.lo_pa, dp);
-      if (ev.outcome == Outcome::Passed) res_.hi_pa = res_.hi_pa > 0 ? std::min(res_.hi_pa, dp) : dp;
-      if (cb_) cb_(ev, res_);
-      if (ev.outcome != Outcome::Undecided) return ev.outcome;
-      factor *= opt_.t_max_growth;
-    }
-    return Outcome::Undecided;
+    return decide_pressure(eval_, dp, opt_, [&](const Evaluation& ev) { record(ev); }, [&] {
+      if (static_cast<int>(res_.evaluations.size()) < opt_.max_evaluations) return true;
+      budget_exhausted_ = true;
+      return false;
+    });
   }
 
-  // The decided outcome at each pressure (or Undecided), each in a forked child; the bracket takes
-  // a result only where it lies inside the bracket so far, in increasing ΔP, as one after the other
-  // would have: above a pass nothing counts.
+  // The decided outcome at each pressure (or Undecided), each in a forked child.
   std::vector<Outcome> run_at_once(std::vector<double> dps) {
     std::sort(dps.begin(), dps.end());
     if (static_cast<int>(res_.evaluations.size() + dps.size()) > opt_.max_evaluations) {
       budget_exhausted_ = true;
       return std::vector<Outcome>(dps.size(), Outcome::Undecided);
     }
-    const std::vector<std::vector<Evaluation>> runs = evaluate_in_children(eval_, dps, opt_);
     std::vector<Outcome> outcomes;
-    for (const auto& evs : runs) {
-      for (const Evaluation& ev : evs) {
-        res_.evaluations.push_back(ev);
-        const bool inside = ev.dp_pa > res_.lo_pa && (res_.hi_pa == 0 || ev.dp_pa < res_.hi_pa);
-        if (inside && ev.outcome == Outcome::Blocked) res_.lo_pa = ev.dp_pa;
-        if (inside && ev.outcome == Outcome::Passed) res_.hi_pa = ev.dp_pa;
-        if (cb_) cb_(ev, res_);
-      }
+    for (const auto& evs : evaluate_in_children(eval_, dps, opt_)) {
+      for (const Evaluation& ev : evs) record(ev);
       outcomes.push_back(evs.empty() ? Outcome::Undecided : evs.back().outcome);
     }
     return outcomes;
+  }
+
+  // The bracket takes an outcome only where it lies inside the bracket so far. One pressure at a time
+  // every pressure does; two at once, in increasing ΔP, a block above a pass is recorded and not used,
+  // as it would have been had the runs come one after the other.
+  void record(const Evaluation& ev) {
+    res_.evaluations.push_back(ev);
+    const bool inside = ev.dp_pa > res_.lo_pa && (res_.hi_pa == 0 || ev.dp_pa < res_.hi_pa);
+    if (inside && ev.outcome == Outcome::Blocked) res_.lo_pa = ev.dp_pa;
+    if (inside && ev.outcome == Outcome::Passed) res_.hi_pa = ev.dp_pa;
+    if (cb_) cb_(ev, res_);
   }
 
   CriticalResult solve() {
@@ -108,6 +98,21 @@ class Search {
   bool budget_exhausted_ = false;
 };
 }  // namespace
+
+Outcome decide_pressure(OutcomeEvaluator& evaluator, double dp_pa, const BisectionOptions& options,
+                        const std::function<void(const Evaluation&)>& record, const std::function<bool()>& may_run) {
+  double factor = 1.0;
+  for (int attempt = 0; attempt <= options.undecided_retries; ++attempt) {
+    if (may_run && !may_run()) return Outcome::Undecided;
+    Evaluation ev = evaluator.evaluate(dp_pa, factor);
+    ev.dp_pa = dp_pa;
+    ev.t_max_factor = factor;
+    record(ev);
+    if (ev.outcome != Outcome::Undecided) return ev.outcome;
+    factor *= options.t_max_growth;
+  }
+  return Outcome::Undecided;
+}
 
 CriticalResult bisect_critical_pressure(OutcomeEvaluator& evaluator, const BisectionOptions& options,
                                         const EvaluationCallback& on_evaluation) {

@@ -51,6 +51,13 @@ struct CriticalResult {
 // Called after each evaluation (progress reporting, persistence).
 using EvaluationCallback = std::function<void(const Evaluation&, const CriticalResult& so_far)>;
 
+// One pressure as the bisection decides it: a run, and while undecided a run to t_max_growth × the
+// t_max before, up to undecided_retries times. Each evaluation goes to `record`; `may_run`, asked before
+// each run, ends it undecided when false (the evaluation budget).
+Outcome decide_pressure(OutcomeEvaluator& evaluator, double dp_pa, const BisectionOptions& options,
+                        const std::function<void(const Evaluation&)>& record,
+                        const std::function<bool()>& may_run = {});
+
 CriticalResult bisect_critical_pressure(OutcomeEvaluator& evaluator, const BisectionOptions& options,
                                         const EvaluationCallback& on_evaluation = {});
 

@@ -5,7 +5,6 @@
 #include <unistd.h>
 
 #include <cerrno>
-#include <csignal>
 #include <cstring>
 #include <nlohmann/json.hpp>
 #include <string>
@@ -19,20 +18,14 @@
 namespace pcrit {
 
 namespace {
-// The child: the serial bisection's run() at one pressure, each evaluation a line, then "end".
+// The child: one pressure decided as the bisection decides it, each evaluation a line, then "end".
 [[noreturn]] void run_child(int fd, OutcomeEvaluator& evaluator, double dp_pa, const BisectionOptions& o, int threads) {
   omp_set_num_threads(threads);
   int code = 0;
   try {
-    double factor = 1.0;
-    for (int attempt = 0; attempt <= o.undecided_retries; ++attempt) {
-      Evaluation ev = evaluator.evaluate(dp_pa, factor);
-      ev.dp_pa = dp_pa;
-      ev.t_max_factor = factor;
+    decide_pressure(evaluator, dp_pa, o, [fd](const Evaluation& ev) {
       write_line_or_exit(fd, nlohmann::json{{"evaluation", to_json(ev)}}.dump());
-      if (ev.outcome != Outcome::Undecided) break;
-      factor *= o.t_max_growth;
-    }
+    });
     write_line_or_exit(fd, R"({"end":true})");
   } catch (const Interrupted&) {
     code = 130;
