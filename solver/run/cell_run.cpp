@@ -21,6 +21,8 @@ nlohmann::json RunOptions::to_json() const {
           {"ramp_fluid_wall_spring", ramp_fluid_wall_spring},
           {"block_window_over_tau", block_window_over_tau},
           {"block_displacement_over_r0", block_displacement_over_r0},
+          {"block_rule", to_string(block_rule)},
+          {"block_noise_z", block_noise_z},
           {"block_probe_m", block_probe_m},
           {"sample_interval_over_tau", sample_interval_over_tau},
           {"substep_safety", substep_safety},
@@ -68,6 +70,10 @@ nlohmann::json RunSummary::to_json() const {
           {"tau_s", tau_s},
           {"block_window_s", block_window_s},
           {"window_displacement_m", window_displacement_m >= 0 ? nlohmann::json(window_displacement_m) : nlohmann::json(nullptr)},
+          {"block_rule", block_rule},
+          {"drift_m_per_s", drift_m_per_s >= 0 ? nlohmann::json(drift_m_per_s) : nlohmann::json(nullptr)},
+          {"drift_floor_m_per_s", drift_floor_m_per_s >= 0 ? nlohmann::json(drift_floor_m_per_s) : nlohmann::json(nullptr)},
+          {"centre_jitter_m", centre_jitter_m >= 0 ? nlohmann::json(centre_jitter_m) : nlohmann::json(nullptr)},
           {"probe_t_s", probe_t_s >= 0 ? nlohmann::json(probe_t_s) : nlohmann::json(nullptr)},
           {"probe_dy_m", probe_dy_m},
           {"dt_s", dt_s},
@@ -95,7 +101,7 @@ nlohmann::json RunSummary::to_json() const {
 std::string undecided_reason(const RunSummary& s) {
   if (s.outcome != Outcome::Undecided || s.trajectory.empty()) return "";
   const TrajectorySample& last = s.trajectory.back();
-  char text[320];
+  char text[400];
   if (last.x_max_m < s.x_taper_start_m) {
     const double u = last.velocity_m_per_s.x(), gap = s.x_taper_start_m - last.x_max_m;
     if (u > 0)
@@ -105,7 +111,13 @@ std::string undecided_reason(const RunSummary& s) {
     else
       std::snprintf(text, sizeof text, "the cell's front is %.2f µm short of the taper and not moving towards it",
                     gap / kUm);
-  } else if (s.window_displacement_m >= 0) {
+  } else if (s.drift_floor_m_per_s >= 0) {
+    std::snprintf(text, sizeof text,
+                  "the cell's front is %.2f µm into the funnel; its centre drifts at %.3g µm/s over the last %.3g s window "
+                  "(stopped is at most %.3g µm/s, the noise floor from the centre's measured jitter of %.3g nm)",
+                  (last.x_max_m - s.x_taper_start_m) / kUm, s.drift_m_per_s / kUm, s.block_window_s,
+                  s.drift_floor_m_per_s / kUm, s.centre_jitter_m / kUm * 1e3);
+  } else if (s.window_displacement_m >= 0 && s.block_rule != "noise-floor") {
     std::snprintf(text, sizeof text,
                   "the cell's front is %.2f µm into the funnel; its centre moved %.3g µm over the last %.3g s window "
                   "(stopped is at most %.3g µm)",
@@ -229,6 +241,10 @@ RunSummary CellRun::run(double t_max_factor, RunObserver* observer, double progr
     c.x_taper_start_m = c.x_tip_m - scene_.geometry.l2_m;
     c.window_s = block_window_s(scene_, opt_);
     c.stop_displacement_m = opt_.block_displacement_over_r0 * r0;
+    c.rule = opt_.block_rule;
+    c.noise_z = opt_.block_noise_z;
+    // Blocks of 5 τ: long against the particle-scale jitter, short against the cell's relaxation.
+    c.noise_block_samples = std::max(4, static_cast<int>(std::lround(5.0 / opt_.sample_interval_over_tau)));
     c.earliest_block_s = ramp + c.window_s;
     clock_ = std::make_unique<Clock>(sys, c);
     clock_->x_start = sys.centre_m().x();
@@ -238,6 +254,7 @@ RunSummary CellRun::run(double t_max_factor, RunObserver* observer, double progr
     s0.block_window_s = c.window_s;
     s0.x_taper_start_m = c.x_taper_start_m;
     s0.stop_displacement_m = c.stop_displacement_m;
+    s0.block_rule = to_string(c.rule);
     s0.density_scale = scene_.fluid.density_scale;
     s0.sound_speed_m_per_s = fluid.settings().sound_speed_m_per_s;
     s0.plasma = sys.plasma;
@@ -414,6 +431,9 @@ RunSummary CellRun::run(double t_max_factor, RunObserver* observer, double progr
   sum.t_sim_s = t;
   sum.steps = step;
   sum.window_displacement_m = detector.window_displacement_m();
+  sum.drift_m_per_s = detector.drift_m_per_s();
+  sum.drift_floor_m_per_s = detector.drift_floor_m_per_s();
+  sum.centre_jitter_m = detector.noise_m();
   if (t > 0) sum.steps_over_fluid_limit = clock.fluid_limit_sum_s / t;
   long best = -1;
   for (const auto& [name, count] : limit_count)

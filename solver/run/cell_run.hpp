@@ -12,6 +12,7 @@
 #include "solver/coupling/cell_in_funnel.hpp"
 #include "solver/coupling/crossing_counter.hpp"
 #include "solver/critical/outcome.hpp"
+#include "solver/run/outcome_detector.hpp"
 #include "solver/run/stability_guards.hpp"
 #include "solver/scene/scene.hpp"
 
@@ -23,6 +24,10 @@ struct RunOptions {
   bool ramp_fluid_wall_spring = true;        // the fluid–wall spring ramps too (cell_run.cpp); false: full k at t = 0
   double block_window_over_tau = 100.0;      // "stopped" is judged over this window [τ_cell] (why 100: block_window_s)
   double block_displacement_over_r0 = 0.01;  // centre displacement over the window below this → stopped
+  // How "stopped" is judged (outcome_detector.hpp): a fixed displacement, or the run's own noise floor,
+  // block_noise_z · √2 σ_x (docs/model.md §6, "Blocked").
+  BlockRule block_rule = BlockRule::Displacement;
+  double block_noise_z = 3.0;
   // Probe of the rest state (0: off). When the cell first comes to rest in the funnel it is moved
   // sideways by this much, away from the midline (the side its centre already leans to), and
   // judged again over a new window: blocked only if it comes to rest again. Near the threshold a
@@ -70,7 +75,11 @@ struct RunSummary {
   double max_velocity_m_per_s = 0, sound_speed_m_per_s = 0, density_scale = 1, tau_s = 0;
   double block_window_s = 0;  // the window of the blocked criterion (block_window_s())
   double x_taper_start_m = 0;               // where the funnel the outcome is judged in begins
-  double stop_displacement_m = 0;           // at most this over the window is stopped
+  double stop_displacement_m = 0;           // at most this over the window is stopped (displacement rule)
+  std::string block_rule;                   // to_string(BlockRule)
+  // Noise-floor rule, at the last sample (< 0: none yet): the centre's drift over the window, the
+  // drift that counts as zero, and the centre's measured jitter σ_x (OutcomeDetector).
+  double drift_m_per_s = -1, drift_floor_m_per_s = -1, centre_jitter_m = -1;
   double window_displacement_m = -1;        // the centre's displacement over the last window (< 0: none yet)
   double probe_t_s = -1;      // when the rest-state probe moved the cell (< 0: it did not)
   double probe_dy_m = 0;      // the probe's sideways shift (signed)

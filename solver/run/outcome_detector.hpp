@@ -1,22 +1,39 @@
 #pragma once
 // Passed / blocked / undecided from the cell's trajectory.
 //   passed:  the whole cell is downstream of the funnel tip (its rearmost vertex past x_tip);
-//   blocked: the cell's front is in the funnel and its centre moved less than
-//            `stop_displacement_m` over the last `window_s`;
+//   blocked: the cell's front is in the funnel and its centre has stopped over the last `window_s`,
+//            by one of two rules (BlockRule);
 //   undecided: neither by t_max (the caller decides when t_max is reached).
 #include <deque>
 #include <utility>
+#include <vector>
 
 #include "solver/critical/outcome.hpp"
 
 namespace pcrit {
 
+// What "stopped over the window" means.
+//   Displacement: the centre moved less than a fixed stop_displacement_m.
+//   NoiseFloor:   the centre's drift, the least-squares slope of x_c(t) over the window's samples, is
+//                 within noise_z standard errors of zero. The standard error is σ_x / √Σ(t − t̄)², with
+//                 σ_x the centre's jitter as the run itself measures it: the r.m.s. residual of a
+//                 quadratic fitted to each block of noise_block_samples samples, the median over the
+//                 blocks that end within the window. The quadratic takes up the slow motion, so σ_x is
+//                 the particle-scale noise on the position of a cell at rest. The slope uses every
+//                 sample, so its noise is far below that of the displacement between the window's
+//                 ends, and one noisy sample cannot end a run.
+enum class BlockRule { Displacement, NoiseFloor };
+const char* to_string(BlockRule r);
+
 struct OutcomeCriteria {
   double x_tip_m = 0.0;            // funnel tip (unwrapped x of the first tip downstream of the start)
   double x_taper_start_m = 0.0;    // where the taper begins
   double window_s = 0.0;           // time window over which "stopped" is judged
-  double stop_displacement_m = 0.0;
   double earliest_block_s = 0.0;   // no "blocked" before this (e.g. while the driving ramps up)
+  BlockRule rule = BlockRule::Displacement;
+  double stop_displacement_m = 0.0;  // Displacement
+  double noise_z = 3.0;              // NoiseFloor
+  int noise_block_samples = 20;      // NoiseFloor
 };
 
 class OutcomeDetector {
@@ -27,12 +44,23 @@ class OutcomeDetector {
   Outcome outcome() const { return outcome_; }
   // Centre displacement over the last window (m), or a negative value before one window has passed.
   double window_displacement_m() const { return window_disp_; }
+  // NoiseFloor, at the last sample once a window has passed (else negative): the drift |slope|, its
+  // floor noise_z × its standard error, and σ_x.
+  double drift_m_per_s() const { return drift_; }
+  double drift_floor_m_per_s() const { return drift_floor_; }
+  double noise_m() const { return noise_; }
 
  private:
+  void measure_noise(double t_s);
+  bool drift_within_noise();
+
   OutcomeCriteria c_;
   std::deque<std::pair<double, double>> history_;  // (t, x_centre) over the last window
+  std::vector<std::pair<double, double>> block_;   // the noise block being filled
+  std::deque<std::pair<double, double>> block_noise_;  // (t at the block's end, its r.m.s. residual)
   Outcome outcome_ = Outcome::Undecided;
   double window_disp_ = -1.0;
+  double drift_ = -1.0, drift_floor_ = -1.0, noise_ = -1.0;
 };
 
 }  // namespace pcrit

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 
 #include "solver/run/cell_run.hpp"
 #include "solver/run/outcome_detector.hpp"
@@ -115,8 +116,103 @@ TEST(UndecidedReason, SaysHowFarTheCellIsFromAVerdict) {
   s.window_displacement_m = 0.31e-6;
   EXPECT_EQ(undecided_reason(s), "the cell's front is 8.50 µm into the funnel; its centre moved 0.31 µm over the last "
                                  "0.47 s window (stopped is at most 0.039 µm)");
+  s.block_rule = "noise-floor";
+  s.drift_m_per_s = 0.42e-6;
+  s.drift_floor_m_per_s = 0.012e-6;
+  s.centre_jitter_m = 2.5e-9;
+  EXPECT_EQ(undecided_reason(s), "the cell's front is 8.50 µm into the funnel; its centre drifts at 0.42 µm/s over the "
+                                 "last 0.47 s window (stopped is at most 0.012 µm/s, the noise floor from the centre's "
+                                 "measured jitter of 2.5 nm)");
   s.outcome = Outcome::Blocked;
   EXPECT_EQ(undecided_reason(s), "");
+}
+
+// The noise-floor rule on synthetic trajectories: x_c(t) plus white jitter of σ = 2 nm, sampled every
+// 0.25 ms (0.25 τ at τ ≈ 1 ms), 20 samples a noise block. Over a 20 ms window (81 samples) the slope's
+// standard error is σ/√(n W²/12) = 0.038 µm/s, so the floor (3 of them) is 0.115 µm/s.
+OutcomeCriteria noise_floor_criteria(double window_s) {
+  OutcomeCriteria c = criteria();
+  c.window_s = window_s;
+  c.rule = BlockRule::NoiseFloor;
+  c.noise_z = 3.0;
+  c.noise_block_samples = 20;
+  return c;
+}
+
+constexpr double kSampleS = 2.5e-4;
+
+template <class Path>
+std::pair<Outcome, double> first_verdict(OutcomeDetector& d, Path x_of_t, double sigma_m, double t_end = 1.0) {
+  std::mt19937 rng(7);
+  std::normal_distribution<double> jitter(0.0, 1.0);
+  for (double t = 0; t < t_end; t += kSampleS) {
+    const double xc = x_of_t(t) + sigma_m * jitter(rng);
+    const Outcome o = d.record(t, xc, xc - 3.9e-6, xc + 3.9e-6);
+    if (o != Outcome::Undecided) return {o, t};
+  }
+  return {Outcome::Undecided, t_end};
+}
+
+double floor_m_per_s(double window_s, double sigma_m) {
+  const double n = std::floor(window_s / kSampleS + 1e-9) + 1;
+  return 3.0 * sigma_m / std::sqrt(n * (n * n - 1) / 12.0 * kSampleS * kSampleS);  // Σ(t − t̄)² of n samples
+}
+
+TEST(OutcomeDetectorNoiseFloor, MeasuresTheJitterUnderASmoothMotion) {
+  OutcomeDetector d(noise_floor_criteria(0.1));
+  // Decelerating through the taper at 50 → 8 µm/s: the quadratic blocks take up the motion.
+  const auto [o, t] = first_verdict(d, [](double t) { return 13e-6 + 50e-6 * 0.05 * (1 - std::exp(-t / 0.05)); },
+                                    2e-9, 0.0999);
+  EXPECT_EQ(o, Outcome::Undecided);
+  EXPECT_NEAR(d.noise_m(), 2e-9, 0.2e-9);  // median of 19 blocks of 17 degrees of freedom
+}
+
+TEST(OutcomeDetectorNoiseFloor, BlocksOnceTheDecayReachesTheFloor) {
+  OutcomeDetector d(noise_floor_criteria(0.02));
+  // Relaxes to x = 14 µm with τ_r = 30 ms from 1 µm away.
+  const double a = 1e-6, tau = 0.03, w = 0.02;
+  const auto [o, t] = first_verdict(d, [&](double t) { return 14e-6 - a * std::exp(-t / tau); }, 2e-9);
+  ASSERT_EQ(o, Outcome::Blocked);
+  // The drift over the window ending at t is a e^{-t/τ}(e^{W/τ} − 1)/W: blocked between the times it
+  // falls to 1.7 × and to 0.5 × the floor (the slope's own noise is a third of the floor).
+  const auto when = [&](double f) { return tau * std::log(a * (std::exp(w / tau) - 1) / w / (f * floor_m_per_s(w, 2e-9))); };
+  EXPECT_GT(t, when(1.7));
+  EXPECT_LT(t, when(0.5));
+  EXPECT_NEAR(d.drift_floor_m_per_s(), floor_m_per_s(w, d.noise_m()), 1e-12);
+}
+
+TEST(OutcomeDetectorNoiseFloor, ACellThatPausesIsNotBlockedWhereTheDisplacementRuleBlocksIt) {
+  // A pause at 1 µm/s for 60 ms, then the cell goes on at 100 µm/s: 0.02 µm per 20 ms window, under the
+  // displacement rule's 0.04 µm, and 8.7 × the noise floor.
+  auto path = [](double t) {
+    if (t < 0.1) return 13e-6 + 1e-6 * t;
+    if (t < 0.16) return 13.1e-6 + 1e-6 * (t - 0.1);
+    return 13.16e-6 + 100e-6 * (t - 0.16);
+  };
+  OutcomeCriteria displacement = criteria();
+  displacement.window_s = 0.02;
+  OutcomeDetector by_displacement(displacement);
+  EXPECT_EQ(first_verdict(by_displacement, path, 2e-9).first, Outcome::Blocked);
+  OutcomeDetector by_noise(noise_floor_criteria(0.02));
+  EXPECT_EQ(first_verdict(by_noise, path, 2e-9).first, Outcome::Passed);
+}
+
+TEST(OutcomeDetectorNoiseFloor, TheFloorFollowsTheNoise) {
+  // The same 0.05 µm/s creep is below the floor at σ = 2 nm (0.115 µm/s) and above it at 0.2 nm (0.0115).
+  auto creep = [](double t) { return 14e-6 + 0.05e-6 * t; };
+  OutcomeDetector noisy(noise_floor_criteria(0.02));
+  EXPECT_EQ(first_verdict(noisy, creep, 2e-9).first, Outcome::Blocked);
+  OutcomeDetector quiet(noise_floor_criteria(0.02));
+  EXPECT_EQ(first_verdict(quiet, creep, 0.2e-9, 0.3).first, Outcome::Undecided);
+  EXPECT_NEAR(quiet.drift_m_per_s(), 0.05e-6, 0.01e-6);
+}
+
+TEST(OutcomeDetectorNoiseFloor, ANoiselessCellAtRestIsBlocked) {
+  OutcomeDetector d(noise_floor_criteria(0.02));
+  const auto [o, t] = first_verdict(d, [](double) { return 14e-6; }, 0.0);
+  EXPECT_EQ(o, Outcome::Blocked);
+  EXPECT_NEAR(t, 0.02, 1e-3);  // the first sample a window after the start
+  EXPECT_EQ(d.noise_m(), 0.0);
 }
 
 }  // namespace
