@@ -31,15 +31,15 @@ void add_run_options(CLI::App* sub, RunOptions& r) {
       ->check(CLI::Range(1e-5, 0.5))->capture_default_str()->group(g);
   sub->add_option("--block-rule", r.block_rule,
                   "how a stopped cell is told: displacement (the centre moved less than --block-displacement-over-r0 "
-                  "over the window) or noise-floor (less than --block-noise-z · √2 σ_x, σ_x the centre's jitter the run "
-                  "measures: the r.m.s. residual of a quadratic over each 5 τ of samples, the median over the window)")
+                  "over the window) or noise-floor (the centre's least-squares drift over the window is within "
+                  "--block-noise-z standard errors of zero, from the centre's jitter as the run measures it: the r.m.s. "
+                  "residual of a quadratic over each 5 τ of samples, the median over the window)")
       ->transform(CLI::CheckedTransformer(std::map<std::string, BlockRule>{
                       {"displacement", BlockRule::Displacement}, {"noise-floor", BlockRule::NoiseFloor}}))
       ->default_str(to_string(r.block_rule))
       ->group(g);
   sub->add_option("--block-noise-z", r.block_noise_z,
-                  "noise-floor rule: the displacement over the window counts as zero within this many standard "
-                  "deviations of the jitter [1]")
+                  "noise-floor rule: the drift counts as zero within this many of its standard errors [1]")
       ->check(CLI::Range(0.5, 100.0))->capture_default_str()->group(g);
   sub->add_option_function<double>(
          "--block-probe-um", [&r](double v) { r.block_probe_m = v * 1e-6; },
