@@ -118,6 +118,10 @@ Command register_simulate(CLI::App& app) {
                       << " winding checks differed; at samples " << s.fluid_crossings_deep << " deeper than the barrier's " << s.barrier_range_m * 1e6
                       << " µm; deepest " << s.max_crossing_depth_m * 1e6 << " µm), max |ΔA/A0| = "
                       << s.max_area_error << ", max |ΔV/V0| = " << s.max_volume_error << "\n";
+            if (s.outcome == Outcome::Blocked && s.drift_floor_m_per_s >= 0)
+              std::cout << "blocked: the centre's drift over the last " << s.block_window_s << " s window, "
+                        << s.drift_m_per_s * 1e6 << " µm/s, is within the noise floor of " << s.drift_floor_m_per_s * 1e6
+                        << " µm/s (the centre's measured jitter " << s.centre_jitter_m * 1e9 << " nm)\n";
             if (s.outcome == Outcome::Undecided)
               std::cout << "undecided: " << undecided_reason(s) << "; a longer --t-max-s (or --undecided-retries) "
                         << "decides it\n";

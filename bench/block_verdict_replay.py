@@ -1,12 +1,16 @@
 #!/usr/bin/env python3
 """Replay the blocked/passed detector (solver/run/outcome_detector.cpp) on a finished run.
 
+Both of its rules: displacement (the centre moved less than block_displacement_over_r0 R0 over the
+window) and noise-floor (--rule noise-floor: the least-squares drift over the window within Z standard
+errors of zero, from the centre's jitter as the run measures it; --z, default 3).
+
 One run under a long blocked window holds the verdicts of every shorter window: the detector
 only reads the sampled centre x_c(t) and the cell's extent, and trajectory.csv has every sample.
 For each window (in τ_cell, the unit of --block-window-over-tau) this prints the first sample at
 which that window would have said "blocked" or the cell passed the tip, with x_c there.
 
-    python3 bench/block_verdict_replay.py RUN_DIR [RUN_DIR ...] [--windows 20 100 300 1000]
+    python3 bench/block_verdict_replay.py RUN_DIR [RUN_DIR ...] [--windows 20 100 300 1000] [--rule noise-floor]
 
 RUN_DIR holds trajectory.csv and summary.json from `pcrit simulate`; a path NAME.csv is read with
 NAME.json as its summary (how docs/data keeps runs). Cold starts only (the tip is
@@ -68,7 +72,56 @@ def read_trajectory(path):
     return rows
 
 
-def replay(summary, rows, window_over_tau):
+def quadratic_residual(block):
+    """R.m.s. residual of the least-squares quadratic through [(t, x)], n − 3 degrees of freedom."""
+    t_mid = 0.5 * (block[0][0] + block[-1][0])
+    half = max(0.5 * (block[-1][0] - block[0][0]), 1e-300)
+    x_mid = block[len(block) // 2][1]
+    u = [(t - t_mid) / half for t, _ in block]
+    b = [x - x_mid for _, x in block]
+    m = [[sum(a ** (i + j) for a in u) for j in range(3)] + [sum(bb * a ** i for a, bb in zip(u, b))] for i in range(3)]
+    for i in range(3):  # Gauss–Jordan with partial pivoting on the normal equations
+        k = max(range(i, 3), key=lambda r: abs(m[r][i]))
+        m[i], m[k] = m[k], m[i]
+        for r in range(3):
+            if r != i:
+                f = m[r][i] / m[i][i]
+                m[r] = [p - f * q for p, q in zip(m[r], m[i])]
+    c = [m[i][3] / m[i][i] for i in range(3)]
+    ss = sum((bb - c[0] - c[1] * a - c[2] * a * a) ** 2 for a, bb in zip(u, b))
+    return math.sqrt(ss / max(1, len(block) - 3))
+
+
+def median(v):
+    v = sorted(v)
+    h = len(v) // 2
+    return v[h] if len(v) % 2 else 0.5 * (v[h - 1] + v[h])
+
+
+class NoiseFloor:
+    """The noise-floor rule's state: noise blocks of 5 τ, σ_x the median over the window."""
+
+    def __init__(self, window, block_samples, z):
+        self.window, self.block_samples, self.z = window, block_samples, z
+        self.block, self.noise = [], []
+
+    def stopped(self, kept, t, x):
+        self.block.append((t, x))
+        if len(self.block) >= max(4, self.block_samples):
+            self.noise.append((t, quadratic_residual(self.block)))
+            self.block = []
+        self.noise = [(tb, r) for tb, r in self.noise if tb > t - self.window]
+        t0, x0 = kept[0]
+        tm = sum(a - t0 for a, _ in kept) / len(kept)
+        xm = sum(b - x0 for _, b in kept) / len(kept)
+        stt = sum((a - t0 - tm) ** 2 for a, _ in kept)
+        stx = sum((a - t0 - tm) * (b - x0 - xm) for a, b in kept)
+        if not self.noise or stt <= 0:
+            return False
+        return abs(stx / stt) <= self.z * median([r for _, r in self.noise]) / math.sqrt(stt)
+
+
+def replay(summary, rows, window_over_tau, rule="displacement", z=3.0):
     """First (t_s, verdict, x_c_um) under this window, or (t_end, 'none', x_c) if neither happened."""
     sc, opt = summary["scene"], summary["run_options"]
     length_um = sc["l1-um"] + sc["l2-um"] + sc["l3-um"]
@@ -79,6 +132,9 @@ def replay(summary, rows, window_over_tau):
     earliest = opt["ramp_over_tau"] * summary["tau_s"] + window  # cell_run.cpp
     t_probe = summary.get("probe_t_s")
     front = 0  # index of the oldest sample kept: the newest one at least one window old
+    noise = None
+    if rule == "noise-floor":
+        noise = NoiseFloor(window, round(5.0 / opt.get("sample_interval_over_tau", 0.25)), z)
     for i, (t, x, x_min, x_max) in enumerate(rows):
         if t_probe is not None and t > t_probe + 1e-7:  # the CSV keeps 9 digits of t
             return rows[i - 1][0], "probe", rows[i - 1][1]
@@ -86,8 +142,11 @@ def replay(summary, rows, window_over_tau):
             return t, "passed", x
         while front + 1 < i and rows[front + 1][0] <= t - window:
             front += 1
+        kept = [(r[0], r[1]) for r in rows[front:i + 1]] if noise else None
+        stopped_now = noise.stopped(kept, t, x) if noise else None
         if rows[front][0] <= t - window:
-            if x_max > x_taper and t >= earliest and abs(x - rows[front][1]) < stop_um:
+            stopped = stopped_now if noise else abs(x - rows[front][1]) < stop_um
+            if x_max > x_taper and t >= earliest and stopped:
                 return t, "blocked", x
     return rows[-1][0], "none", rows[-1][1]
 
@@ -97,6 +156,8 @@ def main():
     ap.add_argument("runs", nargs="+")
     ap.add_argument("--windows", nargs="+", type=float, default=[20, 100, 300, 1000], help="windows [τ_cell]")
     ap.add_argument("--tau-s", type=float, help="τ_cell [s] (instead of the summary's tau_s)")
+    ap.add_argument("--rule", choices=["displacement", "noise-floor"], default="displacement")
+    ap.add_argument("--z", type=float, default=3.0, help="noise-floor rule: standard errors of the drift")
     a = ap.parse_args()
     print("run,window_over_tau,window_s,verdict,t_s,x_c_um,run_outcome,run_t_s")
     for d in a.runs:
@@ -105,7 +166,7 @@ def main():
             print(f"{d}: no samples", file=sys.stderr)
             continue
         for w in a.windows:
-            t, v, x = replay(s, rows, w)
+            t, v, x = replay(s, rows, w, a.rule, a.z)
             print(f"{d},{w:g},{w * s['tau_cell_s']:.4g},{v},{t:.4f},{x:.3f},{s.get('outcome', '?')},{s.get('t_sim_s', float('nan')):.4f}")
 
 
