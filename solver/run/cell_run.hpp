@@ -24,8 +24,8 @@ struct RunOptions {
   bool ramp_fluid_wall_spring = true;        // the fluid–wall spring ramps too (cell_run.cpp); false: full k at t = 0
   double block_window_over_tau = 100.0;      // "stopped" is judged over this window [τ_cell] (why 100: block_window_s)
   double block_displacement_over_r0 = 0.01;  // centre displacement over the window below this → stopped
-  // How "stopped" is judged (outcome_detector.hpp): a fixed displacement, or the run's own noise floor,
-  // block_noise_z · √2 σ_x (docs/model.md §6, "Blocked").
+  // How "stopped" is judged (outcome_detector.hpp): a fixed displacement, or (noise floor) a drift within
+  // block_noise_z standard errors of zero, from the jitter the run measures (docs/model.md §6, "Outcome").
   BlockRule block_rule = BlockRule::Displacement;
   double block_noise_z = 3.0;
   // Probe of the rest state (0: off). When the cell first comes to rest in the funnel it is moved
