@@ -98,6 +98,25 @@ def median(v):
     return v[h] if len(v) % 2 else 0.5 * (v[h - 1] + v[h])
 
 
+def drift_fit(pts):
+    """(least-squares slope of x against t, Σ(t − t̄)²) of [(t, x)], about the first point."""
+    t0, x0 = pts[0]
+    tm = sum(t - t0 for t, _ in pts) / len(pts)
+    xm = sum(x - x0 for _, x in pts) / len(pts)
+    stt = sum((t - t0 - tm) ** 2 for t, _ in pts)
+    stx = sum((t - t0 - tm) * (x - x0 - xm) for t, x in pts)
+    return (stx / stt if stt > 0 else 0.0), stt
+
+
+def funnel_um(summary, rows):
+    """(x_tip, x_taper_start) [µm] of the funnel the run is judged in (cell_run.cpp: the first tip past
+    the cell's initial rear)."""
+    sc = summary["scene"]
+    length_um = sc["l1-um"] + sc["l2-um"] + sc["l3-um"]
+    x_tip = length_um * (math.floor(rows[0][2] / length_um) + 1.0)
+    return x_tip, x_tip - sc["l2-um"]
+
+
 class NoiseFloor:
     """The noise-floor rule's state: noise blocks of 5 τ, σ_x the median over the window."""
 
@@ -111,22 +130,16 @@ class NoiseFloor:
             self.noise.append((t, quadratic_residual(self.block)))
             self.block = []
         self.noise = [(tb, r) for tb, r in self.noise if tb > t - self.window]
-        t0, x0 = kept[0]
-        tm = sum(a - t0 for a, _ in kept) / len(kept)
-        xm = sum(b - x0 for _, b in kept) / len(kept)
-        stt = sum((a - t0 - tm) ** 2 for a, _ in kept)
-        stx = sum((a - t0 - tm) * (b - x0 - xm) for a, b in kept)
+        drift, stt = drift_fit(kept)
         if not self.noise or stt <= 0:
             return False
-        return abs(stx / stt) <= self.z * median([r for _, r in self.noise]) / math.sqrt(stt)
+        return abs(drift) <= self.z * median([r for _, r in self.noise]) / math.sqrt(stt)
 
 
 def replay(summary, rows, window_over_tau, rule="displacement", z=3.0):
     """First (t_s, verdict, x_c_um) under this window, or (t_end, 'none', x_c) if neither happened."""
     sc, opt = summary["scene"], summary["run_options"]
-    length_um = sc["l1-um"] + sc["l2-um"] + sc["l3-um"]
-    x_tip = length_um * (math.floor(rows[0][2] / length_um) + 1.0)  # cell_run.cpp: first tip past the rear
-    x_taper = x_tip - sc["l2-um"]
+    x_tip, x_taper = funnel_um(summary, rows)
     window = window_over_tau * summary["tau_cell_s"]
     stop_um = opt["block_displacement_over_r0"] * sc["r0-um"]
     earliest = opt["ramp_over_tau"] * summary["tau_s"] + window  # cell_run.cpp

@@ -17,17 +17,9 @@ RUN as for bench/block_verdict_replay.py (a run folder, or NAME.csv with NAME.js
 import argparse
 import math
 
-from block_verdict_replay import median, quadratic_residual, read_run
+from block_verdict_replay import drift_fit, funnel_um, median, quadratic_residual, read_run
 
 V_FIT_UM_PER_S = 10.0
-
-
-def slope(pts):
-    t0, x0 = pts[0]
-    tm = sum(t - t0 for t, _ in pts) / len(pts)
-    xm = sum(x - x0 for _, x in pts) / len(pts)
-    stt = sum((t - t0 - tm) ** 2 for t, _ in pts)
-    return sum((t - t0 - tm) * (x - x0 - xm) for t, x in pts) / stt if stt > 0 else 0.0
 
 
 def relaxation(pts):
@@ -67,7 +59,7 @@ def main():
         res = [quadratic_residual(pts[k:k + block]) for k in range(0, len(pts) - block + 1, block)
                if pts[k][0] >= pts[-1][0] - w]
         jitter = median(res) * 1e3 if res else float("nan")
-        drift = slope(late)
+        drift = drift_fit(late)[0]
         tau_r = amp = left = rms = float("nan")
         pause = float("nan")
         if s["outcome"] != "passed":
@@ -79,10 +71,8 @@ def main():
                 tau_r, amp, x_inf, rms = relaxation(pts[start:])
                 left, rms = (x_inf - pts[-1][1]) * 1e3, rms * 1e3
         else:
-            sc = s["scene"]
-            stop_um = s["run_options"]["block_displacement_over_r0"] * sc["r0-um"]
-            x_taper = sc["l1-um"] + sc["l2-um"] + sc["l3-um"] - sc["l2-um"]
-            x_taper += (sc["l1-um"] + sc["l2-um"] + sc["l3-um"]) * math.floor(rows[0][2] / (sc["l1-um"] + sc["l2-um"] + sc["l3-um"]))
+            stop_um = s["run_options"]["block_displacement_over_r0"] * s["scene"]["r0-um"]
+            x_taper = funnel_um(s, rows)[1]
             longest, since, j = 0.0, None, 0
             for i, (t, x, _, x_max) in enumerate(rows):
                 while j + 1 < i and rows[j + 1][0] <= t - w:
