@@ -24,18 +24,21 @@ void add_run_options(CLI::App* sub, RunOptions& r) {
                   "ramp the fluid–wall spring over max(body-force ramp, d/u_est) (true), or full k from t = 0 (false)")
       ->capture_default_str()->group(g);
   sub->add_option("--block-window-over-tau", r.block_window_over_tau,
-                  "window over which a stopped cell is judged blocked [τ_cell = max(μ_in, μ_out) R0/G_s]")
+                  "window over which a stopped cell is judged blocked (observation rule: the time the cell is watched "
+                  "from its front's entry into the taper) [τ_cell = max(μ_in, μ_out) R0/G_s]")
       ->check(CLI::Range(1.0, 1000.0))->capture_default_str()->group(g);
   sub->add_option("--block-displacement-over-r0", r.block_displacement_over_r0,
                   "centre displacement over the window below which the cell has stopped [R0]")
       ->check(CLI::Range(1e-5, 0.5))->capture_default_str()->group(g);
   sub->add_option("--block-rule", r.block_rule,
-                  "how a stopped cell is told: displacement (the centre moved less than --block-displacement-over-r0 "
-                  "over the window) or noise-floor (the centre's least-squares drift over the window is within "
+                  "how a blocked cell is told: displacement (the centre moved less than --block-displacement-over-r0 "
+                  "over the window), noise-floor (the centre's least-squares drift over the window is within "
                   "--block-noise-z standard errors of zero, from the centre's jitter as the run measures it: the r.m.s. "
-                  "residual of a quadratic over each 5 τ of samples, the median over the window)")
-      ->transform(CLI::CheckedTransformer(std::map<std::string, BlockRule>{
-                      {"displacement", BlockRule::Displacement}, {"noise-floor", BlockRule::NoiseFloor}}))
+                  "residual of a quadratic over each 5 τ of samples, the median over the window) or observation (not "
+                  "passed one window after the front entered the taper: ΔP_c for that observation time)")
+      ->transform(CLI::CheckedTransformer(std::map<std::string, BlockRule>{{"displacement", BlockRule::Displacement},
+                                                                           {"noise-floor", BlockRule::NoiseFloor},
+                                                                           {"observation", BlockRule::Observation}}))
       ->default_str(to_string(r.block_rule))
       ->group(g);
   sub->add_option("--block-noise-z", r.block_noise_z,
@@ -60,6 +63,13 @@ void add_run_options(CLI::App* sub, RunOptions& r) {
          "lateral offset of the cell's start from the chamber's midline [µm] (0: centred, the paper's; "
          "|offset| is bounded by the chamber's half-width less the cell's radius and one spacing)")
       ->default_str(short_number(r.coupling.cell_offset_y_m * 1e6))
+      ->group(g);
+  sub->add_option_function<double>(
+         "--cell-start-x-um", [&r](double v) { r.coupling.cell_start_x_m = v * 1e-6; },
+         "x of the cell's centre at the start [µm] (unset: the chamber's centre, the paper's): further down the "
+         "chamber, nearer the taper, the run skips part of the approach; the cell must start one spacing clear of "
+         "the side walls with its rear at x >= 0")
+      ->check(CLI::Range(0.0, 1e3))
       ->group(g);
   sub->add_option("--membrane-wall-contact", r.coupling.membrane_wall_contact,
                   "sph: membrane particles also feel the wall particles' SPH forces (stay ≈ d/2 off the wall); "

@@ -122,6 +122,9 @@ Command register_simulate(CLI::App& app) {
               std::cout << "blocked: the centre's drift over the last " << s.block_window_s << " s window, "
                         << s.drift_m_per_s * 1e6 << " µm/s, is within the noise floor of " << s.drift_floor_m_per_s * 1e6
                         << " µm/s (the centre's measured jitter " << s.centre_jitter_m * 1e9 << " nm)\n";
+            if (s.outcome == Outcome::Blocked && s.block_rule == "observation")
+              std::cout << "blocked: not through " << s.block_window_s << " s after the front entered the taper at t = "
+                        << s.funnel_entry_t_s << " s\n";
             if (s.outcome == Outcome::Undecided)
               std::cout << "undecided: " << undecided_reason(s) << "; a longer --t-max-s (or --undecided-retries) "
                         << "decides it\n";

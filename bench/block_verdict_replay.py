@@ -1,16 +1,17 @@
 #!/usr/bin/env python3
 """Replay the blocked/passed detector (solver/run/outcome_detector.cpp) on a finished run.
 
-Both of its rules: displacement (the centre moved less than block_displacement_over_r0 R0 over the
-window) and noise-floor (--rule noise-floor: the least-squares drift over the window within Z standard
-errors of zero, from the centre's jitter as the run measures it; --z, default 3).
+Its three rules: displacement (the centre moved less than block_displacement_over_r0 R0 over the
+window), noise-floor (--rule noise-floor: the least-squares drift over the window within Z standard
+errors of zero, from the centre's jitter as the run measures it; --z, default 3) and observation
+(--rule observation: not passed one window after the front entered the taper).
 
 One run under a long blocked window holds the verdicts of every shorter window: the detector
 only reads the sampled centre x_c(t) and the cell's extent, and trajectory.csv has every sample.
 For each window (in τ_cell, the unit of --block-window-over-tau) this prints the first sample at
 which that window would have said "blocked" or the cell passed the tip, with x_c there.
 
-    python3 bench/block_verdict_replay.py RUN_DIR [RUN_DIR ...] [--windows 20 100 300 1000] [--rule noise-floor]
+    python3 bench/block_verdict_replay.py RUN_DIR [RUN_DIR ...] [--windows 20 100 300 1000] [--rule RULE]
 
 RUN_DIR holds trajectory.csv and summary.json from `pcrit simulate`; a path NAME.csv is read with
 NAME.json as its summary (how docs/data keeps runs). Cold starts only (the tip is
@@ -145,6 +146,7 @@ def replay(summary, rows, window_over_tau, rule="displacement", z=3.0):
     earliest = opt["ramp_over_tau"] * summary["tau_s"] + window  # cell_run.cpp
     t_probe = summary.get("probe_t_s")
     front = 0  # index of the oldest sample kept: the newest one at least one window old
+    t_entry = None  # when the front entered the taper
     noise = None
     if rule == "noise-floor":
         noise = NoiseFloor(window, round(5.0 / opt.get("sample_interval_over_tau", 0.25)), z)
@@ -153,6 +155,12 @@ def replay(summary, rows, window_over_tau, rule="displacement", z=3.0):
             return rows[i - 1][0], "probe", rows[i - 1][1]
         if x_min > x_tip:
             return t, "passed", x
+        if t_entry is None and x_max > x_taper:
+            t_entry = t
+        if rule == "observation":
+            if t_entry is not None and t - t_entry >= window:
+                return t, "blocked", x
+            continue
         while front + 1 < i and rows[front + 1][0] <= t - window:
             front += 1
         kept = [(r[0], r[1]) for r in rows[front:i + 1]] if noise else None
@@ -169,7 +177,7 @@ def main():
     ap.add_argument("runs", nargs="+")
     ap.add_argument("--windows", nargs="+", type=float, default=[20, 100, 300, 1000], help="windows [τ_cell]")
     ap.add_argument("--tau-s", type=float, help="τ_cell [s] (instead of the summary's tau_s)")
-    ap.add_argument("--rule", choices=["displacement", "noise-floor"], default="displacement")
+    ap.add_argument("--rule", choices=["displacement", "noise-floor", "observation"], default="displacement")
     ap.add_argument("--z", type=float, default=3.0, help="noise-floor rule: standard errors of the drift")
     a = ap.parse_args()
     print("run,window_over_tau,window_s,verdict,t_s,x_c_um,run_outcome,run_t_s")

@@ -32,9 +32,12 @@ struct CouplingOptions {
   // Lateral (y) offset of the cell's centre from the chamber's midline. 0 is the paper's centred
   // cell; a small offset probes whether a blocked state is stable against asymmetric passage.
   double cell_offset_y_m = 0.0;
+  // The x of the relaxed cell's centre at the start (< 0: the chamber's centre, the paper's). Further
+  // down the chamber the cell reaches the taper sooner; the fluid starts at rest either way.
+  double cell_start_x_m = -1.0;
   // The membrane's start: empty, the relaxed cell lying flat in the chamber (the paper's); or these
   // vertex positions (e.g. a static equilibrium in the funnel, with the fluid seeded around it at
-  // rest), one per vertex of the scene's mesh. cell_offset_y_m applies only to the relaxed start.
+  // rest), one per vertex of the scene's mesh. cell_offset_y_m and cell_start_x_m apply only to the relaxed start.
   Vec3List start_x_m;
   MembraneWallRule wall;  // membrane–wall repulsion range and stiffness (wall_repulsion.hpp)
   MembraneWallContact membrane_wall_contact = MembraneWallContact::Repulsion;

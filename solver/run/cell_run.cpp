@@ -16,7 +16,7 @@
 namespace pcrit {
 
 nlohmann::json RunOptions::to_json() const {
-  return {{"t_max_s", t_max_s},
+  nlohmann::json j = {{"t_max_s", t_max_s},
           {"ramp_over_tau", ramp_over_tau},
           {"ramp_fluid_wall_spring", ramp_fluid_wall_spring},
           {"block_window_over_tau", block_window_over_tau},
@@ -52,6 +52,9 @@ nlohmann::json RunOptions::to_json() const {
             {"cytoplasm_density", coupling.cytoplasm_density_from_volume ? "enclosed-volume" : "continuity"},
             {"velocity_margin", coupling.velocity_margin},
             {"pressure_mach", coupling.pressure_mach}}}};
+  // Only when set, so that the runs started at the chamber's centre keep their cache keys.
+  if (coupling.cell_start_x_m >= 0) j["coupling"]["cell_start_x_m"] = coupling.cell_start_x_m;
+  return j;
 }
 
 nlohmann::json RunSummary::to_json() const {
@@ -71,6 +74,7 @@ nlohmann::json RunSummary::to_json() const {
           {"block_window_s", block_window_s},
           {"window_displacement_m", window_displacement_m >= 0 ? nlohmann::json(window_displacement_m) : nlohmann::json(nullptr)},
           {"block_rule", block_rule},
+          {"funnel_entry_t_s", funnel_entry_t_s >= 0 ? nlohmann::json(funnel_entry_t_s) : nlohmann::json(nullptr)},
           {"drift_m_per_s", drift_m_per_s >= 0 ? nlohmann::json(drift_m_per_s) : nlohmann::json(nullptr)},
           {"drift_floor_m_per_s", drift_floor_m_per_s >= 0 ? nlohmann::json(drift_floor_m_per_s) : nlohmann::json(nullptr)},
           {"centre_jitter_m", centre_jitter_m >= 0 ? nlohmann::json(centre_jitter_m) : nlohmann::json(nullptr)},
@@ -111,6 +115,12 @@ std::string undecided_reason(const RunSummary& s) {
     else
       std::snprintf(text, sizeof text, "the cell's front is %.2f µm short of the taper and not moving towards it",
                     gap / kUm);
+  } else if (s.block_rule == "observation" && s.funnel_entry_t_s >= 0) {
+    std::snprintf(text, sizeof text,
+                  "the cell's front is %.2f µm into the funnel; it entered the taper at t = %.4g s and is watched for "
+                  "%.3g s from then, to t = %.4g s",
+                  (last.x_max_m - s.x_taper_start_m) / kUm, s.funnel_entry_t_s, s.block_window_s,
+                  s.funnel_entry_t_s + s.block_window_s);
   } else if (s.drift_floor_m_per_s >= 0) {
     std::snprintf(text, sizeof text,
                   "the cell's front is %.2f µm into the funnel; its centre drifts at %.3g µm/s over the last %.3g s window "
@@ -434,6 +444,7 @@ RunSummary CellRun::run(double t_max_factor, RunObserver* observer, double progr
   sum.drift_m_per_s = detector.drift_m_per_s();
   sum.drift_floor_m_per_s = detector.drift_floor_m_per_s();
   sum.centre_jitter_m = detector.noise_m();
+  sum.funnel_entry_t_s = detector.funnel_entry_t_s();
   if (t > 0) sum.steps_over_fluid_limit = clock.fluid_limit_sum_s / t;
   long best = -1;
   for (const auto& [name, count] : limit_count)

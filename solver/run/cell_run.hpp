@@ -81,6 +81,7 @@ struct RunSummary {
   // drift that counts as zero, and the centre's measured jitter σ_x (OutcomeDetector).
   double drift_m_per_s = -1, drift_floor_m_per_s = -1, centre_jitter_m = -1;
   double window_displacement_m = -1;        // the centre's displacement over the last window (< 0: none yet)
+  double funnel_entry_t_s = -1;             // when the cell's front first entered the taper (< 0: not yet)
   double probe_t_s = -1;      // when the rest-state probe moved the cell (< 0: it did not)
   double probe_dy_m = 0;      // the probe's sideways shift (signed)
   double dt_s = 0;           // last fluid step

@@ -6,7 +6,13 @@
 
 namespace pcrit {
 
-const char* to_string(BlockRule r) { return r == BlockRule::NoiseFloor ? "noise-floor" : "displacement"; }
+const char* to_string(BlockRule r) {
+  switch (r) {
+    case BlockRule::NoiseFloor: return "noise-floor";
+    case BlockRule::Observation: return "observation";
+    default: return "displacement";
+  }
+}
 
 namespace {
 // R.m.s. residual of the least-squares quadratic x(t) through the samples (n − 3 degrees of freedom).
@@ -67,6 +73,12 @@ bool OutcomeDetector::drift_within_noise() {
 Outcome OutcomeDetector::record(double t, double x_centre, double x_min, double x_max) {
   if (outcome_ != Outcome::Undecided) return outcome_;
   if (x_min > c_.x_tip_m) return outcome_ = Outcome::Passed;
+  const bool in_funnel = x_max > c_.x_taper_start_m;
+  if (in_funnel && t_entry_ < 0) t_entry_ = t;
+  if (c_.rule == BlockRule::Observation) {
+    if (t_entry_ >= 0 && t - t_entry_ >= c_.window_s) outcome_ = Outcome::Blocked;
+    return outcome_;
+  }
   history_.emplace_back(t, x_centre);
   // Keep the oldest sample that is at least one window old, and everything after it.
   while (history_.size() > 2 && history_[1].first <= t - c_.window_s) history_.pop_front();
@@ -75,7 +87,6 @@ Outcome OutcomeDetector::record(double t, double x_centre, double x_min, double 
     window_disp_ = std::abs(x_centre - history_.front().second);
     const bool stopped =
         c_.rule == BlockRule::NoiseFloor ? drift_within_noise() : window_disp_ < c_.stop_displacement_m;
-    const bool in_funnel = x_max > c_.x_taper_start_m;
     if (in_funnel && t >= c_.earliest_block_s && stopped) outcome_ = Outcome::Blocked;
   }
   return outcome_;

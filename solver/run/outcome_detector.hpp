@@ -1,8 +1,8 @@
 #pragma once
 // Passed / blocked / undecided from the cell's trajectory.
 //   passed:  the whole cell is downstream of the funnel tip (its rearmost vertex past x_tip);
-//   blocked: the cell's front is in the funnel and its centre has stopped over the last `window_s`,
-//            by one of two rules (BlockRule);
+//   blocked: the cell's front is in the funnel and, by the rule (BlockRule), its centre has stopped over
+//            the last `window_s` or it has not passed within `window_s` of its front entering the taper;
 //   undecided: neither by t_max (the caller decides when t_max is reached).
 #include <deque>
 #include <utility>
@@ -22,7 +22,13 @@ namespace pcrit {
 //                 the particle-scale noise on the position of a cell at rest. The slope uses every
 //                 sample, so its noise is far below that of the displacement between the window's
 //                 ends, and one noisy sample cannot end a run.
-enum class BlockRule { Displacement, NoiseFloor };
+//   Observation:  no test of rest: blocked when the cell has not passed one window after its front
+//                 entered the taper. ΔP_c is then the least ΔP that passes within that observation time,
+//                 as an assay measures it that watches each cell at the constriction for a fixed time.
+//                 A cell near the threshold creeps for hundreds of τ before it passes or rests
+//                 (docs/results.md, "The blocked verdict"), so a verdict that waits for rest has no fixed
+//                 end; this one has, and ΔP_c(t_obs) falls with t_obs.
+enum class BlockRule { Displacement, NoiseFloor, Observation };
 const char* to_string(BlockRule r);
 
 struct OutcomeCriteria {
@@ -49,6 +55,8 @@ class OutcomeDetector {
   double drift_m_per_s() const { return drift_; }
   double drift_floor_m_per_s() const { return drift_floor_; }
   double noise_m() const { return noise_; }
+  // When the cell's front first entered the taper (negative before it has).
+  double funnel_entry_t_s() const { return t_entry_; }
 
  private:
   void measure_noise(double t_s);
@@ -61,6 +69,7 @@ class OutcomeDetector {
   Outcome outcome_ = Outcome::Undecided;
   double window_disp_ = -1.0;
   double drift_ = -1.0, drift_floor_ = -1.0, noise_ = -1.0;
+  double t_entry_ = -1.0;
 };
 
 }  // namespace pcrit

@@ -145,6 +145,36 @@ TEST(CellInFunnelSetup, OffsetCellStartsOffTheMidlineInsideTheFluid) {
   }
 }
 
+TEST(CellInFunnelSetup, AStartFurtherDownTheChamberMovesTheCellAndItsCytoplasm) {
+  // The cell's centre at x = 9 µm instead of the chamber's centre (6 µm): the same cell and cytoplasm,
+  // moved 3 µm, no wall force at rest. Past the last x whose cell is one spacing clear of the walls
+  // (the taper's shoulder at 12 µm), or with its rear upstream of x = 0, an input error names the field.
+  Scene s;
+  s.d_over_r0 = 0.3;
+  CouplingOptions o;
+  const auto at_centre = build_cell_in_funnel(s, o);
+  o.cell_start_x_m = 9e-6;
+  const auto sys = build_cell_in_funnel(s, o);
+  EXPECT_NEAR(sys->centre_m().x() - at_centre->centre_m().x(), 3e-6, 1e-12);
+  EXPECT_NEAR(sys->centre_m().x(), 9e-6, 1e-12);
+  // The lattice points inside differ (3 µm is not a whole number of spacings): 24 against 26 at the centre.
+  EXPECT_NEAR(sys->cytoplasm_volume_ratio, at_centre->cytoplasm_volume_ratio, 0.1 * at_centre->cytoplasm_volume_ratio);
+  EXPECT_EQ(count_crossings(sys->membrane.mesh(), sys->x_m, sys->fluid->particles(), sys->funnel.length_m()), 0u);
+  double closest = 1e9;
+  for (const auto& x : sys->x_m) closest = std::min(closest, -sys->funnel.sdf(x));
+  EXPECT_GT(closest, sys->wall.range_m);
+  for (double x_um : {9.5, 3.0, 30.0}) {
+    o.cell_start_x_m = x_um * 1e-6;
+    try {
+      build_cell_in_funnel(s, o);
+      ADD_FAILURE() << "no error for a start at " << x_um << " µm";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("cell_start_x_um"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("3.85 to 9.04 µm"), std::string::npos) << e.what();
+    }
+  }
+}
+
 TEST(CellInFunnelSetup, ShiftMovesTheCellAndItsCytoplasmOnly) {
   // The rest-state probe (RunOptions::block_probe_m) moves the membrane and the cytoplasm by the
   // same vector, the SPH copies of the vertices with them; plasma and walls stay; nothing crosses.

@@ -215,5 +215,64 @@ TEST(OutcomeDetectorNoiseFloor, ANoiselessCellAtRestIsBlocked) {
   EXPECT_EQ(d.noise_m(), 0.0);
 }
 
+// The observation rule: blocked when not through one window after the front entered the taper, whatever
+// the cell does meanwhile.
+OutcomeCriteria observation_criteria(double window_s) {
+  OutcomeCriteria c = criteria();
+  c.window_s = window_s;
+  c.rule = BlockRule::Observation;
+  return c;
+}
+
+TEST(OutcomeDetectorObservation, ACellAtRestIsBlockedOneWindowAfterItsFrontEnteredTheTaper) {
+  // Approaches x = 14 µm as in BlocksWhenItStopsInTheFunnel; its front (x_c + 3.9 µm) passes the taper's
+  // start, 12 µm, when 8 e^{−t/5 ms} = 5.9 µm.
+  auto path = [](double t) { return 14e-6 - 8e-6 * std::exp(-t / 0.005); };
+  const double t_entry = 0.005 * std::log(8.0 / 5.9);
+  OutcomeDetector d(observation_criteria(0.1));
+  const auto [o, t] = first_verdict(d, path, 0.0);
+  ASSERT_EQ(o, Outcome::Blocked);
+  EXPECT_NEAR(d.funnel_entry_t_s(), t_entry, kSampleS);
+  EXPECT_NEAR(t, t_entry + 0.1, 2 * kSampleS);
+  // The displacement rule over the same window had stopped it earlier: a rest test, not a clock.
+  OutcomeCriteria at_rest = criteria();
+  at_rest.window_s = 0.02;
+  OutcomeDetector by_displacement(at_rest);
+  EXPECT_LT(first_verdict(by_displacement, path, 0.0).second, t_entry + 0.1);
+}
+
+TEST(OutcomeDetectorObservation, ACreepPassesUnderALongObservationAndIsBlockedUnderAShortOne) {
+  // In the taper at 14 µm and creeping at 20 µm/s: the rear (x_c − 3.9 µm) clears the tip, 24 µm, at 0.695 s.
+  auto creep = [](double t) { return 14e-6 + 20e-6 * t; };
+  OutcomeDetector long_watch(observation_criteria(1.0));
+  const auto [o_long, t_long] = first_verdict(long_watch, creep, 2e-9);
+  EXPECT_EQ(o_long, Outcome::Passed);
+  EXPECT_NEAR(t_long, 0.695, 2 * kSampleS);
+  OutcomeDetector short_watch(observation_criteria(0.5));
+  const auto [o_short, t_short] = first_verdict(short_watch, creep, 2e-9);
+  EXPECT_EQ(o_short, Outcome::Blocked);
+  EXPECT_NEAR(t_short, 0.5, 2 * kSampleS);  // in the funnel from the first sample
+}
+
+TEST(OutcomeDetectorObservation, ACellThatNeverReachesTheTaperIsNotBlocked) {
+  OutcomeDetector d(observation_criteria(0.01));
+  for (double t = 0; t < 0.1; t += 1e-4) EXPECT_EQ(d.record(t, 6e-6, 2.1e-6, 9.9e-6), Outcome::Undecided);
+  EXPECT_LT(d.funnel_entry_t_s(), 0.0);
+}
+
+TEST(UndecidedReason, UnderTheObservationRuleSaysWhenTheWatchEnds) {
+  RunSummary s;
+  s.outcome = Outcome::Undecided;
+  s.x_taper_start_m = 12e-6;
+  s.block_window_s = 0.3;
+  s.block_rule = "observation";
+  s.funnel_entry_t_s = 0.125;
+  TrajectorySample in_funnel;
+  in_funnel.x_max_m = 20.5e-6;
+  s.trajectory.push_back(in_funnel);
+  EXPECT_EQ(undecided_reason(s), "the cell's front is 8.50 µm into the funnel; it entered the taper at t = 0.125 s "
+                                 "and is watched for 0.3 s from then, to t = 0.425 s");
+}
+
 }  // namespace
 }  // namespace pcrit
