@@ -42,6 +42,14 @@ RunOptions coarse_options() {
   return o;
 }
 
+// The stiff cell's tests start it 2.5 µm down the chamber, near the last x the clearance allows at w 1.8 µm
+// (8.81 µm): its run to a stop takes 0.0078 s of simulated time instead of 0.0142 s from the chamber's centre.
+RunOptions taper_options() {
+  RunOptions o = coarse_options();
+  o.coupling.cell_start_x_m = 8.5e-6;
+  return o;
+}
+
 // Mean centre velocity over [t0, t1] from the trajectory.
 double mean_speed(const RunSummary& r, double t0, double t1) {
   const TrajectorySample* a = nullptr;
@@ -80,7 +88,7 @@ TEST(CoarseCellRun, RigidCellBlocksAtTheTaper) {
   s.membrane.kappa_j *= 100;
   s.fluid.mu_in_pa_s = s.fluid.mu_out_pa_s;
   s.fluid.density_scale = 2.4;  // Re ≤ 0.1 at 50 Pa (0.1002 measured at 2.5, 0.115 at 3.0)
-  RunOptions o = coarse_options();
+  RunOptions o = taper_options();
   o.t_max_s = 0.03;
   // 20 τ, not the 100 τ default: under 100 τ the blocked cell sits at 50 Pa
   // five times longer, and the peak-particle Re of that dwell reached 0.31 (density scale 2.5); the
@@ -100,6 +108,7 @@ TEST(CoarseCellRun, RigidCellBlocksAtTheTaper) {
 TEST(CoarseCellRun, AHighPressurePassesThePaperPore) {
   Scene s = coarse_scene(40.0);  // density scale 2.25
   s.fluid.mu_in_pa_s = s.fluid.mu_out_pa_s;  // the 5 × viscous step limit would cost 5 × the steps
+  // From the chamber's centre: started at 9 µm this coarse passage let 2 fluid particles through the membrane.
   RunOptions o = coarse_options();
   o.t_max_s = 0.06;  // passes at 0.031 s
   CellRun run(s, o);
@@ -135,7 +144,7 @@ Scene stiff_scene(double stiff, double dp_pa, double density_scale) {
 double tau_s(const Scene& s) { return relaxation_time_s(s, s.fluid.mu_out_pa_s); }
 
 RunSummary run_for_taus(const Scene& s, double taus) {
-  RunOptions o = coarse_options();
+  RunOptions o = taper_options();
   o.t_max_s = taus * tau_s(s);
   CellRun run(s, o);
   return run.run();
@@ -146,7 +155,7 @@ TEST(CoarseCellRun, RigidCellStaysBlockedAfterTheRestStateProbe) {
   // membrane–wall repulsion range, and judged again over a new window. The rigid cell comes back to
   // rest in the taper, so the verdict stands, one window or more after the probe.
   const Scene s = stiff_scene(100.0, 50.0, 2.5);  // RigidCellBlocksAtTheTaper's scene
-  RunOptions o = coarse_options();
+  RunOptions o = taper_options();
   o.t_max_s = 0.03;
   o.block_window_over_tau = 20.0;  // as RigidCellBlocksAtTheTaper
   o.block_probe_m = 0.05e-6;
