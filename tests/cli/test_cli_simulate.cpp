@@ -101,6 +101,29 @@ TEST(SimulateCli, AReynoldsBoundRunsAtTheDensityScaleThatHoldsItAtThatPressure) 
   EXPECT_EQ(scale_at(" --dp-pa 1 --reynolds-max 0.1"), 20.0);
 }
 
+// --block-rule observation: blocked when not through one window after the front entered the taper, here
+// 1 τ_cell (4.68 ms) after the cell, started at x = 8 µm, first reaches the taper; a start the walls do not
+// leave room for exits 2 naming the field and its range.
+TEST(SimulateCli, AnObservedCellIsBlockedOneWindowAfterItsFrontEnteredTheTaper) {
+  const std::string dir = ::testing::TempDir();
+  const CliResult r = run_pcrit("simulate" + kCoarse + " --dp-pa 6 --cell-start-x-um 8 --block-rule observation"
+                                " --block-window-over-tau 1 --t-max-s 0.02 --undecided-retries 0 --json " + dir + "observed.json");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("blocked: not through"), std::string::npos) << r.output;
+  std::ifstream in(dir + "observed.json");
+  const auto j = nlohmann::json::parse(in);
+  EXPECT_EQ(j["outcome"], "blocked");
+  EXPECT_EQ(j["block_rule"], "observation");
+  EXPECT_EQ(j["run_options"]["coupling"]["cell_start_x_m"], 8e-6);
+  const double entry = j["funnel_entry_t_s"].get<double>(), window = j["block_window_s"].get<double>();
+  EXPECT_GT(entry, 0.0);  // the front starts at 11.85 µm, short of the taper at 12 µm
+  EXPECT_GE(j["t_sim_s"].get<double>(), entry + window);
+  EXPECT_LE(j["t_sim_s"].get<double>(), entry + window + 0.25 * j["tau_s"].get<double>() * (1 + 1e-9));  // one sample
+  const CliResult bad = run_pcrit("simulate" + kCoarse + " --dp-pa 6 --cell-start-x-um 20");
+  EXPECT_EQ(bad.exit_code, 2) << bad.output;
+  EXPECT_NE(bad.output.find("cell_start_x_um = 20 is out of range: 3.85 to 8.5"), std::string::npos) << bad.output;
+}
+
 TEST(SimulateCli, BadRunOptionsExitTwo) {
   for (const std::string bad : {" --t-max-s -1", " --substep-safety 2", " --vtk-every -3", " --wall-range-over-d 0",
                                  " --membrane-wall-contact glue", " --barrier-range-over-d 0.9",
