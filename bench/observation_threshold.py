@@ -6,7 +6,8 @@ entered the taper).
 Each run gives its dwell, from the front's entry into the taper to the rear's passage of the tip (or,
 for a run that ended without passing, a lower bound: to its last sample). Under t_obs a run is passed
 if its dwell is at most t_obs, blocked if it sat in the funnel longer than t_obs without passing, and
-unknown if it ended before either. For each t_obs and each mesh turn this prints the bracket: the
+unknown if it ended before either, except that a run the noise-floor rule ended (its centre at rest)
+counts as blocked under every t_obs. For each t_obs and each mesh turn this prints the bracket: the
 highest blocked and the lowest passing pressure.
 
     python3 bench/observation_threshold.py RUN [RUN ...] [--t-obs-over-tau 100 200 300 500 700]
@@ -36,12 +37,12 @@ def dwell(summary, rows):
     return t_entry, (None if t_entry is None else rows[-1][0] - t_entry), False
 
 
-def verdict(d, passed, t_obs):
+def verdict(d, passed, at_rest, t_obs):
     if d is None:
         return "unknown"
     if passed and d <= t_obs:
         return "passed"
-    return "blocked" if d >= t_obs else "unknown"
+    return "blocked" if d >= t_obs or at_rest else "unknown"
 
 
 def main():
@@ -57,13 +58,15 @@ def main():
             continue
         t_entry, d, passed = dwell(s, rows)
         turn = s["scene"].get("cell-turn-deg", 0.0)
-        runs.append((s["dp_pa"], turn, t_entry, d, passed, s["tau_cell_s"], r))
+        at_rest = s.get("outcome") == "blocked" and s.get("block_rule") == "noise-floor"
+        runs.append((s["dp_pa"], turn, t_entry, d, passed, at_rest, s["tau_cell_s"], r))
     runs.sort()
     print("dp_pa,turn_deg,t_entry_s,dwell_s,dwell_over_tau,passed,run")
-    for dp, turn, t_entry, d, passed, tau, r in runs:
+    for dp, turn, t_entry, d, passed, at_rest, tau, r in runs:
         fmt = lambda v, f: "" if v is None else format(v, f)
+        end = "yes" if passed else "no, at rest" if at_rest else "no (to the last sample)"
         print(f"{dp:g},{turn:g},{fmt(t_entry, '.4f')},{fmt(d, '.4f')},{fmt(None if d is None else d / tau, '.0f')},"
-              f"{'yes' if passed else 'no (to the last sample)'},{r}")
+              f"{end},{r}")
     print()
     print("t_obs_over_tau,t_obs_s,turn_deg,highest_blocked_pa,lowest_passed_pa,unknown_pa")
     taus = {round(tau, 9) for *_, tau, _ in runs}
@@ -73,7 +76,8 @@ def main():
     for n in a.t_obs_over_tau:
         t_obs = n * tau
         for turn in sorted({r[1] for r in runs}):
-            of_turn = [(dp, verdict(d, passed, t_obs)) for dp, tu, _, d, passed, _, _ in runs if tu == turn]
+            of_turn = [(dp, verdict(d, passed, at_rest, t_obs)) for dp, tu, _, d, passed, at_rest, _, _ in runs
+                       if tu == turn]
             blocked = [dp for dp, v in of_turn if v == "blocked"]
             passing = [dp for dp, v in of_turn if v == "passed"]
             unknown = [dp for dp, v in of_turn if v == "unknown"]
