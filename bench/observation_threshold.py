@@ -7,13 +7,13 @@ Each run gives its dwell, from the front's entry into the taper to the rear's pa
 for a run that ended without passing, a lower bound: to its last sample). Under t_obs a run is passed
 if its dwell is at most t_obs, blocked if it sat in the funnel longer than t_obs without passing, and
 unknown if it ended before either, except that a run the noise-floor rule ended (its centre at rest)
-counts as blocked under every t_obs. For each t_obs and each mesh turn this prints the bracket: the
-highest blocked and the lowest passing pressure.
+counts as blocked under every t_obs. For each t_obs and each start (mesh turn and lateral offset) this
+prints the bracket: the highest blocked and the lowest passing pressure.
 
     python3 bench/observation_threshold.py RUN [RUN ...] [--t-obs-over-tau 100 200 300 500 700]
 
 RUN as in bench/block_verdict_replay.py (a run folder, or NAME.csv with NAME.json). Runs of one
-scene and options only: the script reads ΔP and the mesh turn from each summary and nothing else.
+scene and options only: the script reads ΔP and the start from each summary and nothing else.
 """
 import argparse
 import math
@@ -57,18 +57,18 @@ def main():
         if not rows:
             continue
         t_entry, d, passed = dwell(s, rows)
-        turn = s["scene"].get("cell-turn-deg", 0.0)
+        turn = (s["scene"].get("cell-turn-deg", 0.0), s["run_options"]["coupling"].get("cell_offset_y_m", 0.0) * 1e6)
         at_rest = s.get("outcome") == "blocked" and s.get("block_rule") == "noise-floor"
         runs.append((s["dp_pa"], turn, t_entry, d, passed, at_rest, s["tau_cell_s"], r))
     runs.sort()
-    print("dp_pa,turn_deg,t_entry_s,dwell_s,dwell_over_tau,passed,run")
+    print("dp_pa,turn_deg,offset_y_um,t_entry_s,dwell_s,dwell_over_tau,passed,run")
     for dp, turn, t_entry, d, passed, at_rest, tau, r in runs:
         fmt = lambda v, f: "" if v is None else format(v, f)
         end = "yes" if passed else "no, at rest" if at_rest else "no (to the last sample)"
-        print(f"{dp:g},{turn:g},{fmt(t_entry, '.4f')},{fmt(d, '.4f')},{fmt(None if d is None else d / tau, '.0f')},"
+        print(f"{dp:g},{turn[0]:g},{turn[1]:g},{fmt(t_entry, '.4f')},{fmt(d, '.4f')},{fmt(None if d is None else d / tau, '.0f')},"
               f"{end},{r}")
     print()
-    print("t_obs_over_tau,t_obs_s,turn_deg,highest_blocked_pa,lowest_passed_pa,unknown_pa")
+    print("t_obs_over_tau,t_obs_s,turn_deg,offset_y_um,highest_blocked_pa,lowest_passed_pa,unknown_pa")
     taus = {round(tau, 9) for *_, tau, _ in runs}
     if len(taus) != 1:
         sys.exit(f"runs with different τ_cell {sorted(taus)}: one scene at a time")
@@ -84,7 +84,7 @@ def main():
             hb = max(blocked) if blocked else math.nan
             lp = min(passing) if passing else math.nan
             note = " (not monotone)" if blocked and passing and hb > lp else ""
-            print(f"{n:g},{t_obs:.4g},{turn:g},{hb:g},{lp:g}{note},{' '.join(f'{u:g}' for u in unknown)}")
+            print(f"{n:g},{t_obs:.4g},{turn[0]:g},{turn[1]:g},{hb:g},{lp:g}{note},{' '.join(f'{u:g}' for u in unknown)}")
 
 
 if __name__ == "__main__":
