@@ -26,31 +26,31 @@ std::vector<double> vertex_areas(const MembraneMesh& mesh, const Vec3List& x) {
   return a;
 }
 
-// The relaxed cell centred at (x, y): its rear's x and its least distance to the side walls.
-std::pair<double, double> rear_and_clearance_m(const Funnel& funnel, const MembraneModel& model, double turn_deg,
-                                               double x, double y) {
+// The start shape x moved by dx along the channel: its rear's x and its least distance to the side walls.
+std::pair<double, double> rear_and_clearance_m(const Funnel& funnel, const Vec3List& x, double dx) {
   double rear = std::numeric_limits<double>::max(), gap = rear;
-  for (const Vec3& q : start_shape_m(model, turn_deg, Vec3(x, y, 0.0))) {
-    rear = std::min(rear, q.x());
-    gap = std::min(gap, -funnel.side_sdf_m(q.x(), q.y()));
+  for (const Vec3& q : x) {
+    rear = std::min(rear, q.x() + dx);
+    gap = std::min(gap, -funnel.side_sdf_m(q.x() + dx, q.y()));
   }
   return {rear, gap};
 }
 
 // A start further down the chamber keeps the cell's rear in the unit whose tip judges the outcome (x ≥ 0)
-// and the whole cell one spacing d clear of the side walls, so that no wall force acts at t = 0.
-void check_start_x(const Funnel& funnel, const MembraneModel& model, double turn_deg, double y, double d, double x) {
+// and the whole cell one spacing d clear of the side walls, so that no wall force acts at t = 0. `shape` is
+// the relaxed cell centred at x_start; the other centres are its translates (start_shape_m relaxes once).
+void check_start_x(const Funnel& funnel, const Vec3List& shape, double y, double d, double x_start) {
   const double x0 = funnel.chamber_centre_x_m();
-  const double lo = x0 - rear_and_clearance_m(funnel, model, turn_deg, x0, y).first;
+  const double lo = x0 - rear_and_clearance_m(funnel, shape, x0 - x_start).first;
   double hi = x0;  // the largest clear x, scanned down the funnel in steps of d/20 (the centre is clear: the offset's bound)
-  while (hi + d / 20 < funnel.tip_x_m() && rear_and_clearance_m(funnel, model, turn_deg, hi + d / 20, y).second >= d)
+  while (hi + d / 20 < funnel.tip_x_m() && rear_and_clearance_m(funnel, shape, hi + d / 20 - x_start).second >= d)
     hi += d / 20;
-  if (x >= lo && x <= hi) return;
+  if (x_start >= lo && x_start <= hi) return;
   char buf[300];
   std::snprintf(buf, sizeof buf,
                 "cell_start_x_um = %g is out of range: %.3g to %.3g µm at cell_offset_y_um = %g (the relaxed cell's rear "
                 "at x >= 0, and the cell one spacing clear of the side walls)",
-                x * 1e6, lo * 1e6, hi * 1e6, y * 1e6);
+                x_start * 1e6, lo * 1e6, hi * 1e6, y * 1e6);
   throw InputError(buf);
 }
 }  // namespace
@@ -102,7 +102,7 @@ std::unique_ptr<CellInFunnel> build_cell_in_funnel(const Scene& scene, const Cou
     throw InputError(buf);
   }
   if (o.start_x_m.empty() && moved)
-    check_start_x(funnel, sys->membrane, scene.cell_turn_deg, o.cell_offset_y_m, d, o.cell_start_x_m);
+    check_start_x(funnel, sys->x_m, o.cell_offset_y_m, d, o.cell_start_x_m);
   sys->v_m.assign(sys->x_m.size(), Vec3::Zero());
 
   const double rho0 = scene.fluid.rho_kg_per_m3 * scene.fluid.density_scale;
