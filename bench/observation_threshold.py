@@ -57,15 +57,15 @@ def main():
         if not rows:
             continue
         t_entry, d, passed = dwell(s, rows)
-        turn = (s["scene"].get("cell-turn-deg", 0.0), s["run_options"]["coupling"].get("cell_offset_y_m", 0.0) * 1e6)
+        start = (s["scene"].get("cell-turn-deg", 0.0), s["run_options"]["coupling"].get("cell_offset_y_m", 0.0) * 1e6)
         at_rest = s.get("outcome") == "blocked" and s.get("block_rule") == "noise-floor"
-        runs.append((s["dp_pa"], turn, t_entry, d, passed, at_rest, s["tau_cell_s"], r))
+        runs.append((s["dp_pa"], start, t_entry, d, passed, at_rest, s["tau_cell_s"], r))
     runs.sort()
     print("dp_pa,turn_deg,offset_y_um,t_entry_s,dwell_s,dwell_over_tau,passed,run")
-    for dp, turn, t_entry, d, passed, at_rest, tau, r in runs:
+    for dp, start, t_entry, d, passed, at_rest, tau, r in runs:
         fmt = lambda v, f: "" if v is None else format(v, f)
         end = "yes" if passed else "no, at rest" if at_rest else "no (to the last sample)"
-        print(f"{dp:g},{turn[0]:g},{turn[1]:g},{fmt(t_entry, '.4f')},{fmt(d, '.4f')},{fmt(None if d is None else d / tau, '.0f')},"
+        print(f"{dp:g},{start[0]:g},{start[1]:g},{fmt(t_entry, '.4f')},{fmt(d, '.4f')},{fmt(None if d is None else d / tau, '.0f')},"
               f"{end},{r}")
     print()
     print("t_obs_over_tau,t_obs_s,turn_deg,offset_y_um,highest_blocked_pa,lowest_passed_pa,unknown_pa")
@@ -75,16 +75,16 @@ def main():
     tau = taus.pop()
     for n in a.t_obs_over_tau:
         t_obs = n * tau
-        for turn in sorted({r[1] for r in runs}):
-            of_turn = [(dp, verdict(d, passed, at_rest, t_obs)) for dp, tu, _, d, passed, at_rest, _, _ in runs
-                       if tu == turn]
-            blocked = [dp for dp, v in of_turn if v == "blocked"]
-            passing = [dp for dp, v in of_turn if v == "passed"]
-            unknown = [dp for dp, v in of_turn if v == "unknown"]
+        for start in sorted({r[1] for r in runs}):
+            of_start = [(dp, verdict(d, passed, at_rest, t_obs)) for dp, st, _, d, passed, at_rest, _, _ in runs
+                       if st == start]
+            blocked = [dp for dp, v in of_start if v == "blocked"]
+            passing = [dp for dp, v in of_start if v == "passed"]
+            unknown = [dp for dp, v in of_start if v == "unknown"]
             hb = max(blocked) if blocked else math.nan
             lp = min(passing) if passing else math.nan
             note = " (not monotone)" if blocked and passing and hb > lp else ""
-            print(f"{n:g},{t_obs:.4g},{turn[0]:g},{turn[1]:g},{hb:g},{lp:g}{note},{' '.join(f'{u:g}' for u in unknown)}")
+            print(f"{n:g},{t_obs:.4g},{start[0]:g},{start[1]:g},{hb:g},{lp:g}{note},{' '.join(f'{u:g}' for u in unknown)}")
 
 
 if __name__ == "__main__":
